@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(asbal VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Debug builds run under AddressSanitizer and UndefinedBehaviorSanitizer.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_asbal_sanitize_default ON)
+else()
+  set(_asbal_sanitize_default OFF)
+endif()
+option(ASBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" ${_asbal_sanitize_default})
+option(ASBAL_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(cmake/Warnings.cmake)
+
+find_package(CLI11 REQUIRED CONFIG)
+find_package(fmt REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(GTest REQUIRED)
+
+enable_testing()
+add_subdirectory(src)
+add_subdirectory(tests)
+if(ASBAL_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

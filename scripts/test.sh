@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Set up, build, and run every test: the release build, then the sanitizer (ASan + UBSan) build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+for flavour in release debug; do
+  ./scripts/build.sh "$flavour"
+  echo "== tests ($flavour) =="
+  ctest --test-dir "build/$flavour" --output-on-failure -j "$(nproc)"
+done
+echo "== benchmarks, once each on a small size (release) =="
+for b in build/release/bench/*; do
+  [ -x "$b" ] && "$b" --benchmark_min_time=0.01 --benchmark_filter='/512$|Small' > /dev/null
+done
+echo "all tests passed"

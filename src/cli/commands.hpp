@@ -1,0 +1,15 @@
+// The subcommands of the asbal program. Each group lives in its own file and registers itself on
+// the parent command it is given; the program's main() only wires the groups together.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace asbal::cli {
+
+void add_rheology_element_commands(CLI::App& rheology);  // schedule, sweep
+void add_rheology_binder_commands(CLI::App& rheology);   // mastercurve, shift, prony, burgers, tables
+void add_run_command(CLI::App& app);                     // run DECK
+void add_post_command(CLI::App& app);                    // post NAME.csv
+void add_bench_command(CLI::App& app);                   // bench
+
+}  // namespace asbal::cli

@@ -1,0 +1,7 @@
+#include "cli/commands.hpp"
+
+namespace asbal::cli {
+
+void add_rheology_binder_commands(CLI::App& /*rheology*/) {}  // not yet written
+
+}  // namespace asbal::cli
