@@ -4,31 +4,71 @@
 //   PairConstants    — the physical constants of the pair of surface (and size) types;
 //   ContactLaw       — the force law: Type I / Type II by gap, aggregate spring (linear or
 //                      Hertz–Mindlin), Burgers binder (exact or asbal1995), no tension, Mohr–Coulomb.
+// The law, its sign conventions and its departures from the 1995 ASFORD listing: docs/contact-law.md.
+//
+// Sign conventions (all vectors global):
+//   n          unit normal from a to b;  L = D − (Ra + Rb) the surface gap, overlap δ = −L.
+//   v_rel      velocity of b's contact point minus a's: (v_b − ω_b × Rb n) − (v_a + ω_a × Ra n),
+//              affine cell velocity included; v_rel·n > 0 when the spheres separate.
+//   fn         normal force, compression positive (pushes b along +n, a along −n).
+//   fs         shear force ON b, tangent to n; it opposes b's tangential slip relative to a.
+//   force_on_b = fn·n + fs;  the force on a is −force_on_b.
+//   torque_a = Ra (fs × n),  torque_b = Rb (fs × n): the moments of ∓fs about each centre, applied at
+//              each sphere's own surface point (ASFORD's arms; they match the arms in v_rel, so the
+//              law does no spurious work; the pair's angular momentum balance is off by the couple
+//              −L (fs × n), zero when the spheres touch).
+// Units: any consistent system (model.md §1). Forces F, lengths, time; kn, ks, Km, Kk in F/length;
+// Cm, Ck in F·time/length; cohesions in F/length²; friction coefficients dimensionless.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/vec3.hpp"
+#include "rheology/elements.hpp"
 
 namespace asbal::dem {
 
 enum class ContactType { None, TypeII, TypeI };  // none: L > Lmin; Type II: 0 < L <= Lmin; Type I: L <= 0
 
+// Exact: stateful closed-form step of the Burgers element (relaxes, creeps). Asbal1995: the ASFORD
+// listing's stateless increment, the zero-state response after dt to the current velocity; it cannot
+// relax (a contact held still keeps its force forever) and exists to reproduce the dissertation.
 enum class BinderIntegration { Exact, Asbal1995 };
 
 // Burgers constants of the binder in one direction, in contact units (force/length, force·time/length):
 // Maxwell spring Km and dashpot Cm in series with a Kelvin spring Kk and dashpot Ck (deck E1 λ1 E2 λ2).
+// The binder acts only when all four are positive; a partial set is inactive (the deck must reject it).
 struct BinderConstants {
   double Km = 0, Cm = 0, Kk = 0, Ck = 0;
-  bool active() const { return Km > 0 && Cm > 0; }
+  bool active() const { return Km > 0 && Cm > 0 && Kk > 0 && Ck > 0; }
+  rheology::Burgers burgers() const { return {Km, Cm, Kk, Ck}; }
+  bool operator==(const BinderConstants&) const = default;
 };
 
+// Contact constants from the binder film's material moduli (model.md §4.2): every constant (springs and
+// dashpots) is the material one times area/Lmin, and shear uses E/3 (incompressible binder, G = E/3).
+// `area` is normally binder_area(Ra, Rb, Lmin).
+BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area, double lmin, bool shear);
+
 // Hertz–Mindlin aggregate contact constants of a pair (from the two size types' G and ν).
+// Normal Fn = (4/3) E* sqrt(R*) δ^1.5 from the current overlap; tangential stiffness 8 G* sqrt(R* δ)
+// (Mindlin, no partial slip); 1/E* = Σ (1 − ν²)/E with E = 2G(1 + ν), 1/G* = Σ (2 − ν)/G, R* = RaRb/(Ra+Rb).
 struct HertzConstants {
   bool enabled = false;
   double G_a = 0, nu_a = 0, G_b = 0, nu_b = 0;
+};
+
+// What prepare() precomputes for one dt: the binder steps, shared by every contact of the pair type.
+// update() uses it only when it matches the current dt and binder constants, and otherwise computes
+// the same numbers on the fly (identical results, only slower).
+struct PreparedBinder {
+  double dt = -1;
+  BinderConstants n, s;                                   // the constants it was prepared for
+  std::optional<rheology::BurgersPropagator> exact_n, exact_s;
+  double inc1995_n = 0, inc1995_s = 0;                    // asbal1995_increment per unit rate
 };
 
 struct PairConstants {
@@ -37,10 +77,15 @@ struct PairConstants {
   double mu_p = 0, mu_a = 0;        // aggregate and binder friction (FRICTION amu, asmu)
   double coh_p = 0, coh_a = 0;      // aggregate and binder cohesion, stress (COHESION coh, acoh)
   double lmin = 0;                  // twice the coating thickness (COHESION dmin)
-  HertzConstants hertz;
-  bool binder_tension = false;      // extension; ASBAL rules tension out
+  HertzConstants hertz;             // replaces kn, ks when enabled
+  bool binder_tension = false;      // extension: keep binder tension instead of ASBAL's no-tension reset
   BinderIntegration integration = BinderIntegration::Exact;
+  PreparedBinder prepared;          // optional cache, filled by prepare()
 };
+
+// Precompute the binder steps of `c` for time step dt (call again when dt or the constants change;
+// stale caches are detected and ignored). Not thread-safe on the same `c`; call it before the loop.
+void prepare(PairConstants& c, double dt);
 
 // What the engine measures for a pair (a, b) this cycle, nearest periodic image of b.
 struct ContactGeometry {
@@ -48,28 +93,31 @@ struct ContactGeometry {
   double distance = 0;               // centre distance D
   double gap = 0;                    // L = D − (Ra + Rb)
   double ra = 0, rb = 0;
-  Vec3 rel_velocity = Vec3::Zero();  // velocity of b's contact point minus a's, affine field and spins included
+  Vec3 rel_velocity = Vec3::Zero();  // v_rel above: b's contact point minus a's, affine field and spins included
 };
 
-// The history a contact keeps while it lasts (deleted with the contact).
+// The history a contact keeps while it lasts (deleted with the contact). A fresh ContactState{} is a new
+// contact. Binder states are the element's (force, Kelvin displacement) in the sign of the stored force:
+// normal compression positive, shear along the force on b.
 struct ContactState {
-  double fn_agg = 0;                 // aggregate normal force, compression positive
+  double fn_agg = 0;                 // aggregate normal force, compression positive (>= 0)
   Vec3 fs_agg = Vec3::Zero();        // aggregate shear force (on b)
   double fn_bind = 0;                // binder normal force, compression positive
   double uk_n = 0;                   // binder Kelvin displacement, normal (exact integration)
   Vec3 fs_bind = Vec3::Zero();       // binder shear force (on b)
   Vec3 uk_s = Vec3::Zero();          // binder Kelvin displacement, shear (exact integration)
   Vec3 last_normal = Vec3::Zero();   // normal of the previous update (for the shear-force rotation)
+  ContactType last_type = ContactType::None;  // type at the previous update (Type I entry starts the spring)
 };
 
 // The result of one update, for the engine to apply and to measure.
 struct ContactResult {
-  ContactType type = ContactType::None;
+  ContactType type = ContactType::None;  // by gap alone (a Type II contact without binder carries nothing)
   double fn = 0;                     // total normal force, compression positive
-  Vec3 fs = Vec3::Zero();            // total shear force on b
-  Vec3 force_on_b = Vec3::Zero();    // = fn·n + fs... with the sign convention of the law; a gets −force_on_b
-  Vec3 torque_a = Vec3::Zero(), torque_b = Vec3::Zero();
-  bool sliding = false;
+  Vec3 fs = Vec3::Zero();            // total shear force on b (tangent)
+  Vec3 force_on_b = Vec3::Zero();    // fn·n + fs; a gets −force_on_b
+  Vec3 torque_a = Vec3::Zero(), torque_b = Vec3::Zero();  // Ra (fs × n), Rb (fs × n)
+  bool sliding = false;              // |Fs| reached Fs,max (or Fs,max <= 0) on a force-carrying contact
   bool carries_force() const { return type != ContactType::None && (fn != 0 || fs.squaredNorm() != 0); }
 };
 
@@ -77,12 +125,17 @@ class ContactLaw {
  public:
   virtual ~ContactLaw() = default;
   virtual std::string name() const = 0;
-  // Advance the contact by one step dt: classify by gap, update state, return forces.
+  // Advance the contact by one step dt: classify by gap, update state, return forces. No allocation,
+  // no exceptions. On type None the state is cleared (the engine deletes the contact).
   virtual ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt,
                                ContactState& s) const = 0;
 };
 
+// The "asbal" law as a plain function, for an engine that wants to call it without the virtual.
+ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept;
+
 // Contact laws registered by name ("asbal": the ASBAL compound law of model.md §4).
+// Throws std::invalid_argument naming the known laws for an unknown name.
 std::unique_ptr<ContactLaw> make_contact_law(const std::string& name);
 std::vector<std::string> contact_law_names();
 
