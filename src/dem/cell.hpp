@@ -1,0 +1,44 @@
+// The periodic cuboid cell with a shear step across the y boundary (Lees–Edwards-like, ed12):
+// the image of a point across the top y face is at (x + step, y + ly, z).
+#pragma once
+
+#include <cmath>
+
+#include "dem/vec3.hpp"
+
+namespace asbal::dem {
+
+struct CellGeom {
+  Vec3 L = Vec3::Ones();
+  double step = 0;  // x-offset of the image across the y boundary
+
+  // Nearest image of the separation d = xb − xa.
+  Vec3 min_image(Vec3 d) const {
+    const double ky = std::floor(d.y() / L.y() + 0.5);
+    d.y() -= ky * L.y();
+    d.x() -= ky * step;
+    d.x() -= std::floor(d.x() / L.x() + 0.5) * L.x();
+    d.z() -= std::floor(d.z() / L.z() + 0.5) * L.z();
+    return d;
+  }
+
+  // Bring a point into [0, L) (edges tolerated within rounding).
+  void wrap(Vec3& x) const {
+    const double ky = std::floor(x.y() / L.y());
+    if (ky != 0) {
+      x.y() -= ky * L.y();
+      x.x() -= ky * step;
+    }
+    x.x() -= std::floor(x.x() / L.x()) * L.x();
+    x.z() -= std::floor(x.z() / L.z()) * L.z();
+  }
+
+  double volume() const { return L.x() * L.y() * L.z(); }
+};
+
+// Affine velocity of the separation d for rates (ed11 ed22 ed33 ed12): ė·d with v_x = 2·ed12·y.
+inline Vec3 affine_velocity(const double* rate, const Vec3& d) {
+  return {rate[0] * d.x() + 2.0 * rate[3] * d.y(), rate[1] * d.y(), rate[2] * d.z()};
+}
+
+}  // namespace asbal::dem

@@ -1,0 +1,102 @@
+#include "dem/contact_detection.hpp"
+
+#include <omp.h>
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace asbal::dem {
+
+int BinGrid::bin_of(const Vec3& x) const {
+  std::array<int, 3> i{};
+  for (int k = 0; k < 3; ++k) i[k] = std::clamp(static_cast<int>(x[k] / width[k]), 0, n[k] - 1);
+  return (i[2] * n[1] + i[1]) * n[0] + i[0];
+}
+
+void BinGrid::shape(const CellGeom& g, double range, long max_bins) {
+  for (int k = 0; k < 3; ++k) {
+    const double m = std::floor(g.L[k] / range);
+    n[k] = static_cast<int>(std::clamp(m, 1.0, 1024.0));
+  }
+  while (static_cast<long>(n[0]) * n[1] * n[2] > std::max(27L, max_bins)) {
+    const int k = static_cast<int>(std::max_element(n.begin(), n.end()) - n.begin());
+    n[k] = std::max(1, n[k] / 2);
+  }
+  for (int k = 0; k < 3; ++k) width[k] = g.L[k] / n[k];
+}
+
+void BinGrid::fill(const std::vector<Vec3>& pos) {
+  const int nbins = n[0] * n[1] * n[2];
+  start.assign(nbins + 1, 0);
+  items.resize(pos.size());
+  std::vector<int> bin(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    bin[i] = bin_of(pos[i]);
+    ++start[bin[i] + 1];
+  }
+  for (int k = 0; k < nbins; ++k) start[k + 1] += start[k];
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < pos.size(); ++i) items[next[bin[i]]++] = static_cast<int>(i);
+}
+
+void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
+                        BinGrid& grid, PairList& out) {
+  const int np = p.size();
+  out.a.clear();
+  out.b.clear();
+  if (np < 2) return;
+  double rmax = 0, lmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  for (const auto& row : lmin)
+    for (double l : row) lmax = std::max(lmax, l);
+  const double range = (2 * rmax + lmax) * (1 + 4 * kGapTolerance);
+  for (int k = 0; k < 3; ++k)
+    if (!(g.L[k] > 2 * range))
+      throw std::runtime_error(fmt::format(
+          "periodic cell edge {} = {:g} is not more than twice the contact range {:g} "
+          "(2·largest radius + Lmin): the cell is too small for its particles",
+          "xyz"[k], g.L[k], range));
+  grid.shape(g, range, 2L * np);
+  grid.fill(p.pos);
+
+  const int nt = std::max(1, threads);
+  std::vector<PairList> part(nt);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int T = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long>(np) * t / T);
+    const int hi = static_cast<int>(static_cast<long>(np) * (t + 1) / T);
+    PairList& mine = part[t];
+    std::vector<int> found;
+    for (int a = lo; a < hi; ++a) {
+      found.clear();
+      const Vec3& xa = p.pos[a];
+      const double ra = p.radius[a];
+      const int sa = p.surf_type[a] - 1;
+      grid.for_each_bin_near(g, xa, range, [&](int bin) {
+        for (int k = grid.start[bin]; k < grid.start[bin + 1]; ++k) {
+          const int b = grid.items[k];
+          if (b <= a) continue;
+          const Vec3 d = g.min_image(p.pos[b] - xa);
+          const double l = lmin[sa][p.surf_type[b] - 1];
+          const double reach = ra + p.radius[b] + l + kGapTolerance * (ra + p.radius[b]);
+          if (d.squaredNorm() > reach * reach * (1 + 1e-12)) continue;
+          if (within_contact_range(d.norm(), ra, p.radius[b], l)) found.push_back(b);
+        }
+      });
+      std::sort(found.begin(), found.end());
+      for (int b : found) {
+        mine.a.push_back(a);
+        mine.b.push_back(b);
+      }
+    }
+  }
+  for (const PairList& q : part) {
+    out.a.insert(out.a.end(), q.a.begin(), q.a.end());
+    out.b.insert(out.b.end(), q.b.begin(), q.b.end());
+  }
+}
+
+}  // namespace asbal::dem

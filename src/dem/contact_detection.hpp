@@ -1,0 +1,83 @@
+// Contact detection: a cell list (boxes at least one contact range wide) over the periodic,
+// shear-stepped cell. The pair list it returns is sorted by (a, b) and does not depend on the
+// number of threads.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "dem/cell.hpp"
+#include "dem/state.hpp"
+
+namespace asbal::dem {
+
+// A pair is a contact while L ≤ Lmin + kGapTolerance·(Ra + Rb).
+inline constexpr double kGapTolerance = 1e-9;
+
+using LminTable = std::array<std::array<double, kTypes>, kTypes>;
+
+inline bool within_contact_range(double distance, double ra, double rb, double lmin) {
+  return distance - (ra + rb) <= lmin + kGapTolerance * (ra + rb);
+}
+
+struct BinGrid {
+  std::array<int, 3> n{1, 1, 1};
+  Vec3 width = Vec3::Ones();
+  std::vector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
+  std::vector<int> items;
+
+  int bin_of(const Vec3& x) const;
+  // Boxes no narrower than range, at most about max_bins of them.
+  void shape(const CellGeom& g, double range, long max_bins);
+  void fill(const std::vector<Vec3>& pos);
+
+  // Calls f(bin) once for every bin that can hold a particle within `range` of x (range ≤ width).
+  template <class F>
+  void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
+};
+
+struct PairList {
+  std::vector<int> a, b;
+  std::size_t size() const { return a.size(); }
+};
+
+// Every pair within contact range (gap ≤ Lmin of the pair's surface types + tolerance).
+// Throws std::runtime_error if an edge of the cell is not more than twice the largest range.
+void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
+                        BinGrid& grid, PairList& out);
+
+// --- template definition ---
+
+template <class F>
+void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
+  const auto wrapi = [](int i, int m) { return ((i % m) + m) % m; };
+  std::array<int, 64> bins{};
+  int nb = 0;
+  const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
+  const int y1 = static_cast<int>(std::floor((x.y() + range) / width.y()));
+  const int z0 = static_cast<int>(std::floor((x.z() - range) / width.z()));
+  const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
+  for (int iy = y0; iy <= y1; ++iy) {
+    double shift = 0;  // particles of rows beyond the y faces are seen through the shear step
+    if (iy < 0) shift = g.step;
+    if (iy >= n[1]) shift = -g.step;
+    const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
+    const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
+    const int ry = wrapi(iy, n[1]);
+    for (int iz = z0; iz <= z1; ++iz) {
+      const int rz = wrapi(iz, n[2]);
+      for (int ix = x0; ix <= x1 && nb < 64; ++ix)
+        bins[nb++] = (rz * n[1] + ry) * n[0] + wrapi(ix, n[0]);
+    }
+  }
+  if (n[0] < 3 || n[1] < 3 || n[2] < 3) {  // few boxes: the same box can come up twice
+    std::sort(bins.begin(), bins.begin() + nb);
+    nb = static_cast<int>(std::unique(bins.begin(), bins.begin() + nb) - bins.begin());
+  }
+  for (int k = 0; k < nb; ++k) f(bins[k]);
+}
+
+}  // namespace asbal::dem

@@ -1,0 +1,283 @@
+// The engine's settings, the cycle loop and the whole-state operations.
+#include "dem/engine.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+namespace {
+
+void check_type(const char* cmd, const char* what, int t) {
+  if (t < 1 || t > kTypes)
+    throw std::invalid_argument(fmt::format("{}: {} {} is out of range (expected 1..{})", cmd, what, t, kTypes));
+}
+
+template <class F>
+void for_pair(EngineState& s, const char* cmd, int i, int j, F&& f) {
+  check_type(cmd, "surface type", i);
+  check_type(cmd, "surface type", j);
+  f(s.set.pairs[i - 1][j - 1]);
+  if (i != j) f(s.set.pairs[j - 1][i - 1]);
+}
+
+}  // namespace
+
+Engine::Engine(double xmax, double ymax, double zmax, int nbox, int nball, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(xmax > 0 && ymax > 0 && zmax > 0))
+    throw std::invalid_argument(fmt::format("START: cell edges must be positive (got {:g} {:g} {:g})", xmax, ymax, zmax));
+  if (nball < 0) throw std::invalid_argument("START: nball must not be negative");
+  EngineState& s = impl_->s;
+  s.cell = {xmax, ymax, zmax};
+  s.set.capacity = nball;
+  s.set.nbox = nbox;
+  s.rng.seed(seed);
+  impl_->law = make_contact_law("asbal");
+}
+
+Engine::Engine(const Engine& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+Engine& Engine::operator=(const Engine& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+Engine::Engine(Engine&&) noexcept = default;
+Engine& Engine::operator=(Engine&&) noexcept = default;
+Engine::~Engine() = default;
+
+void Engine::set_radius(int isize, double r) {
+  check_type("RADIUS", "size type", isize);
+  if (!(r > 0)) throw std::invalid_argument(fmt::format("RADIUS: radius must be positive (got {:g})", r));
+  impl_->s.set.sizes[isize - 1].radius = r;
+}
+
+void Engine::set_density(int isize, double d) {
+  check_type("DENSITY", "size type", isize);
+  if (!(d > 0)) throw std::invalid_argument(fmt::format("DENSITY: density must be positive (got {:g})", d));
+  impl_->s.set.sizes[isize - 1].density = d;
+}
+
+int Engine::particle_count() const { return impl_->s.p.size(); }
+int Engine::capacity() const { return impl_->s.set.capacity; }
+
+void Engine::set_normal(int i, int j, double kn, const Burgers& b) {
+  for_pair(impl_->s, "NORMAL", i, j, [&](SurfacePair& p) { p.kn = kn; p.bn = b; });
+}
+void Engine::set_shear(int i, int j, double ks, const Burgers& b) {
+  for_pair(impl_->s, "SHEAR", i, j, [&](SurfacePair& p) { p.ks = ks; p.bs = b; });
+}
+void Engine::set_friction(int i, int j, double mu_p, double mu_a) {
+  for_pair(impl_->s, "FRICTION", i, j, [&](SurfacePair& p) { p.mu_p = mu_p; p.mu_a = mu_a; });
+}
+void Engine::set_cohesion(int i, int j, double coh_p, double coh_a, double lmin) {
+  if (lmin < 0) throw std::invalid_argument(fmt::format("COHESION: Lmin must not be negative (got {:g})", lmin));
+  for_pair(impl_->s, "COHESION", i, j, [&](SurfacePair& p) { p.coh_p = coh_p; p.coh_a = coh_a; p.lmin = lmin; });
+}
+void Engine::set_hertz(int isize, double g, double nu) {
+  check_type("HERTZ", "size type", isize);
+  SizeType& t = impl_->s.set.sizes[isize - 1];
+  t.hertz = g > 0;
+  t.shear_modulus = g;
+  t.poisson = nu;
+}
+
+void Engine::set_damping(double frac, double freq, bool mass, bool stiff) {
+  Settings& st = impl_->s.set;
+  st.damp_frac = frac;
+  st.damp_freq = freq;
+  st.damp_mass = mass;
+  st.damp_stiff = stiff;
+}
+void Engine::set_fraction(double f) {
+  if (!(f > 0)) throw std::invalid_argument(fmt::format("FRACTION: must be positive (got {:g})", f));
+  impl_->s.set.fraction = f;
+}
+void Engine::set_gravity(const Vec3& g) { impl_->s.set.gravity = g; }
+void Engine::set_grid(double ed11, double ed22, double ed33, double ed12, double ed23, double ed31) {
+  impl_->s.rate = {ed11, ed22, ed33, ed12, ed23, ed31};
+  impl_->s.grid_rate = impl_->s.rate;
+}
+void Engine::set_gain(double gain, double edmax) {
+  impl_->s.set.gain = gain;
+  impl_->s.set.edmax = edmax;
+}
+void Engine::set_servo_mode(int mode) {
+  if (mode != 0 && mode != 1) throw std::invalid_argument(fmt::format("MODE: expected 0 or 1 (got {})", mode));
+  impl_->s.set.servo_mode = mode;
+}
+
+namespace {
+std::uint8_t fix_bits(const std::array<bool, 6>& f) {
+  std::uint8_t b = 0;
+  for (int k = 0; k < 6; ++k)
+    if (f[k]) b = static_cast<std::uint8_t>(b | (1u << k));
+  return b;
+}
+}  // namespace
+
+void Engine::fix(int particle, const std::array<bool, 6>& flags) {
+  Particles& p = impl_->s.p;
+  if (particle < 0 || particle >= p.size())
+    throw std::invalid_argument(fmt::format("FIX: particle {} does not exist (there are {})", particle + 1, p.size()));
+  p.fixed[particle] = fix_bits(flags);
+}
+void Engine::fix_all(const std::array<bool, 6>& flags) {
+  std::fill(impl_->s.p.fixed.begin(), impl_->s.p.fixed.end(), fix_bits(flags));
+}
+void Engine::zero_velocities() {
+  std::fill(impl_->s.p.vel.begin(), impl_->s.p.vel.end(), Vec3::Zero());
+}
+void Engine::set_2d(bool on) { impl_->s.set.two_d = on; }
+
+void Engine::set_binder_integration(BinderIntegration b) { impl_->s.set.integration = b; }
+void Engine::set_constants_mode(ConstantsMode m) { impl_->s.set.constants_mode = static_cast<int>(m); }
+void Engine::set_binder_tension(bool on) { impl_->s.set.binder_tension = on; }
+void Engine::set_contact_law(const std::string& name) {
+  impl_->law = make_contact_law(name);
+  impl_->s.set.law_name = name;
+}
+void Engine::set_contact_law(std::shared_ptr<const ContactLaw> law) {
+  if (!law) throw std::invalid_argument("set_contact_law: null law");
+  impl_->s.set.law_name = law->name();
+  impl_->law = std::move(law);
+}
+void Engine::set_threads(int n) { impl_->threads = std::max(1, n); }
+void Engine::set_overlap_limit(double f) { impl_->s.set.overlap_limit = f; }
+void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
+
+double Engine::time_step() const { return impl_->dt(); }
+
+void Engine::Impl::step(double dt, const ServoTargets& targets) {
+  update_contacts();
+  compute_forces(dt);
+  move(dt);
+  for (int k = 0; k < 3; ++k) s.strain[k] += s.rate[k] * dt;
+  s.applied_rate = s.rate;
+  s.time += dt;
+  s.last_dt = dt;
+  ++s.cycle;
+  servo(targets);
+}
+
+void Engine::cycle(long n, const ServoTargets& targets, const Progress& progress, long every) {
+  if (n <= 0) return;
+  Impl& m = *impl_;
+  EngineState& s = m.s;
+  for (int i = 0; i < s.p.size(); ++i) {  // radii and densities may have changed since placement
+    const SizeType& t = s.set.sizes[s.p.size_type[i] - 1];
+    if (!(t.density > 0))
+      throw std::runtime_error(fmt::format("CYCLE: size type {} (particle {}) has no DENSITY", s.p.size_type[i], i + 1));
+    s.p.radius[i] = t.radius;
+    s.p.mass[i] = t.density * (4.0 / 3.0) * M_PI * t.radius * t.radius * t.radius;
+    s.p.inertia[i] = 0.4 * s.p.mass[i] * t.radius * t.radius;
+  }
+  const double dt = m.dt();
+  if (!(dt > 0))
+    throw std::runtime_error("CYCLE: the time step is undefined: give NORMAL stiffness, RADIUS and DENSITY first");
+  m.prepare();
+  for (long i = 0; i < n; ++i) {
+    m.step(dt, targets);
+    if (progress && every > 0 && s.cycle % every == 0) progress(measure());
+  }
+}
+
+void Engine::plot_save() {
+  Particles& p = impl_->s.p;
+  std::fill(p.disp_since_save.begin(), p.disp_since_save.end(), Vec3::Zero());
+  std::fill(p.rot_since_save.begin(), p.rot_since_save.end(), Vec3::Zero());
+}
+
+void Engine::reset_rotations() {
+  Particles& p = impl_->s.p;
+  std::fill(p.rotation.begin(), p.rotation.end(), Vec3::Zero());
+}
+
+double Engine::probe(ProbeComponent c, double inc, long cycles) {
+  if (c == ProbeComponent::E23 || c == ProbeComponent::E31)
+    throw std::invalid_argument("PROBE E23/E31: the strain rates ed23 and ed31 are not used (as in ASBAL)");
+  if (!(inc != 0) || cycles < 1) throw std::invalid_argument("PROBE: needs a nonzero increment and at least one cycle");
+  const double dt = time_step();
+  if (!(dt > 0)) throw std::runtime_error("PROBE: the time step is undefined");
+  const EngineState saved = impl_->s;
+  EngineState& s = impl_->s;
+  const Eigen::Matrix3d before = s.stress;
+  std::array<double, 6> r{};
+  const double e = inc / dt;
+  switch (c) {
+    case ProbeComponent::E11: r[0] = e; break;
+    case ProbeComponent::E22: r[1] = e; break;
+    case ProbeComponent::E33: r[2] = e; break;
+    case ProbeComponent::E12: r[3] = e; break;
+    case ProbeComponent::E1M2: r[0] = e; r[1] = -e; break;
+    case ProbeComponent::E2M3: r[1] = e; r[2] = -e; break;
+    case ProbeComponent::E3M1: r[2] = e; r[0] = -e; break;
+    default: break;
+  }
+  double modulus = 0;
+  try {
+    s.rate = r;
+    cycle(1);
+    s.rate = {};
+    cycle(cycles - 1);
+    const Eigen::Matrix3d d = s.stress - before;
+    switch (c) {
+      case ProbeComponent::E11: modulus = d(0, 0) / inc; break;
+      case ProbeComponent::E22: modulus = d(1, 1) / inc; break;
+      case ProbeComponent::E33: modulus = d(2, 2) / inc; break;
+      case ProbeComponent::E12: modulus = 0.5 * (d(0, 1) + d(1, 0)) / inc; break;
+      case ProbeComponent::E1M2: modulus = (d(0, 0) - d(1, 1)) / (2 * inc); break;
+      case ProbeComponent::E2M3: modulus = (d(1, 1) - d(2, 2)) / (2 * inc); break;
+      case ProbeComponent::E3M1: modulus = (d(2, 2) - d(0, 0)) / (2 * inc); break;
+      default: break;
+    }
+  } catch (...) {
+    impl_->s = saved;
+    throw;
+  }
+  impl_->s = saved;
+  return modulus;
+}
+
+const Particles& Engine::particles() const { return impl_->s.p; }
+int Engine::contact_count() const { return impl_->s.c.size(); }
+
+ContactView Engine::contact(int i) const {
+  const Contacts& c = impl_->s.c;
+  if (i < 0 || i >= c.size()) throw std::out_of_range(fmt::format("contact {} does not exist", i));
+  ContactView v;
+  v.a = c.a[i];
+  v.b = c.b[i];
+  v.normal = c.normal[i];
+  v.branch = c.branch[i];
+  v.gap = c.gap[i];
+  v.fn = c.fn[i];
+  v.fs = c.fs[i];
+  v.force_on_b = c.force_on_b[i];
+  v.type = static_cast<ContactType>(c.type[i]);
+  v.sliding = c.sliding[i] != 0;
+  return v;
+}
+
+std::vector<ContactView> Engine::contacts() const {
+  std::vector<ContactView> v;
+  v.reserve(impl_->s.c.size());
+  for (int i = 0; i < impl_->s.c.size(); ++i) v.push_back(contact(i));
+  return v;
+}
+
+Vec3 Engine::cell() const { return impl_->s.cell; }
+long Engine::cycle_count() const { return impl_->s.cycle; }
+double Engine::time() const { return impl_->s.time; }
+
+EngineState Engine::capture() const { return impl_->s; }
+
+void Engine::restore(const EngineState& st) {
+  if (st.set.law_name != impl_->law->name()) impl_->law = make_contact_law(st.set.law_name);
+  impl_->s = st;
+}
+
+}  // namespace asbal::dem

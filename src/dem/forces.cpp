@@ -1,0 +1,131 @@
+// CONTACT and ASFORD of the flowchart: find the contacts (keeping the history of those that
+// last), apply the contact law to each in parallel, then sum to the particles in contact order.
+#include <omp.h>
+
+#include <climits>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+namespace {
+
+void resize_contacts(Contacts& c, std::size_t n) {
+  c.a.resize(n);
+  c.b.resize(n);
+  c.state.resize(n);
+  c.normal.resize(n);
+  c.branch.resize(n);
+  c.gap.resize(n);
+  c.fn.resize(n);
+  c.fs.resize(n);
+  c.force_on_b.resize(n);
+  c.torque_a.resize(n);
+  c.torque_b.resize(n);
+  c.type.resize(n);
+  c.sliding.resize(n);
+}
+
+}  // namespace
+
+void Engine::Impl::update_contacts() {
+  find_contact_pairs(s.p, lmin, geom(), threads, grid, pairs);
+  const Contacts& old = s.c;
+  resize_contacts(next, pairs.size());
+  std::size_t j = 0;
+  const std::size_t nold = old.a.size();
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const int a = pairs.a[i], b = pairs.b[i];
+    while (j < nold && (old.a[j] < a || (old.a[j] == a && old.b[j] < b))) ++j;
+    next.a[i] = a;
+    next.b[i] = b;
+    const bool kept = j < nold && old.a[j] == a && old.b[j] == b;
+    next.state[i] = kept ? old.state[j] : ContactState{};
+  }
+  std::swap(s.c, next);
+}
+
+void Engine::Impl::compute_forces(double dt) {
+  Contacts& c = s.c;
+  Particles& p = s.p;
+  const CellGeom g = geom();
+  const int nc = c.size();
+  const double* rate = s.applied_rate.data();
+  const Settings& st = s.set;
+  const double beta = (st.damp_stiff && st.damp_freq > 0) ? 2.0 * st.damp_frac / (2.0 * M_PI * st.damp_freq) : 0.0;
+  const bool direct = st.law_name == "asbal" && law->name() == "asbal";
+  const ContactLaw& lw = *law;
+  int bad_overlap = INT_MAX, bad_nan = INT_MAX;
+
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_overlap, bad_nan)
+  for (int k = 0; k < nc; ++k) {
+    const int a = c.a[k], b = c.b[k];
+    const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
+    ContactGeometry geo;
+    geo.distance = d.norm();
+    geo.normal = d / geo.distance;
+    geo.ra = p.radius[a];
+    geo.rb = p.radius[b];
+    geo.gap = geo.distance - (geo.ra + geo.rb);
+    const Vec3& n = geo.normal;
+    geo.rel_velocity = (p.vel[b] + affine_velocity(rate, d) - p.spin[b].cross(geo.rb * n)) -
+                       (p.vel[a] + p.spin[a].cross(geo.ra * n));
+    const PairConstants& pc = constants[pair_index(p.surf_type[a], p.surf_type[b], p.size_type[a], p.size_type[b])];
+    const ContactResult r = direct ? asbal_update(geo, pc, dt, c.state[k]) : lw.update(geo, pc, dt, c.state[k]);
+    Vec3 fb = r.force_on_b, ta = r.torque_a, tb = r.torque_b;
+    if (beta > 0 && r.type == ContactType::TypeI) {
+      const double vn = geo.rel_velocity.dot(n);
+      const Vec3 vt = geo.rel_velocity - vn * n;
+      const Vec3 fdt = -beta * pc.ks * vt;
+      fb += -beta * pc.kn * vn * n + fdt;
+      ta += geo.ra * fdt.cross(n);
+      tb += geo.rb * fdt.cross(n);
+    }
+    c.normal[k] = n;
+    c.branch[k] = d;
+    c.gap[k] = geo.gap;
+    c.fn[k] = r.fn;
+    c.fs[k] = r.fs;
+    c.force_on_b[k] = fb;
+    c.torque_a[k] = ta;
+    c.torque_b[k] = tb;
+    c.type[k] = static_cast<std::int8_t>(r.type);
+    c.sliding[k] = r.sliding ? 1 : 0;
+    if (-geo.gap > st.overlap_limit * std::min(geo.ra, geo.rb)) bad_overlap = std::min(bad_overlap, k);
+    if (!std::isfinite(fb.squaredNorm() + ta.squaredNorm() + tb.squaredNorm()))
+      bad_nan = std::min(bad_nan, k);
+  }
+  if (bad_nan != INT_MAX || bad_overlap != INT_MAX) {
+    const bool nan = bad_nan <= bad_overlap;
+    const int k = nan ? bad_nan : bad_overlap;
+    const int a = c.a[k], b = c.b[k];
+    const std::string what =
+        nan ? fmt::format("cycle {}: contact {} (particles {} and {}): force is not finite (NaN or infinite)",
+                          s.cycle + 1, k + 1, a + 1, b + 1)
+            : fmt::format("cycle {}: contact {} (particles {} and {}): overlap {:g} exceeds {:g} of the smaller "
+                          "radius {:g} (time step too large or stiffness too small?)",
+                          s.cycle + 1, k + 1, a + 1, b + 1, -c.gap[k], st.overlap_limit,
+                          std::min(p.radius[a], p.radius[b]));
+    throw NumericalError(what, s.cycle + 1, a, k);
+  }
+
+  const int np = p.size();
+  std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
+  std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < nc; ++k) {  // fixed order: the sums do not depend on the threads
+    const int a = c.a[k], b = c.b[k];
+    p.force[a] -= c.force_on_b[k];
+    p.force[b] += c.force_on_b[k];
+    p.torque[a] += c.torque_a[k];
+    p.torque[b] += c.torque_b[k];
+    sum += c.force_on_b[k] * ((p.radius[a] + p.radius[b]) * c.normal[k]).transpose();
+  }
+  s.stress = -sum / g.volume();
+  (void)np;
+}
+
+}  // namespace asbal::dem

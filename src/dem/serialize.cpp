@@ -1,0 +1,166 @@
+// The whole state as bytes (native byte order): SAVE/RESTART wrap this in a checked file.
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+namespace {
+
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '1'};
+
+struct Writer {
+  std::vector<std::uint8_t>& out;
+  void raw(const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(p);
+    out.insert(out.end(), b, b + n);
+  }
+  template <class T>
+  void put(const T& v) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+      raw(&v, sizeof v);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      raw(v.data(), 3 * sizeof(double));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      put(static_cast<std::uint64_t>(v.size()));
+      raw(v.data(), v.size());
+    } else {
+      static_assert(sizeof(T) == 0, "no writer");
+    }
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    for (const T& x : v) put(x);
+  }
+};
+
+struct Reader {
+  const std::vector<std::uint8_t>& in;
+  std::size_t pos = 0;
+  void raw(void* p, std::size_t n) {
+    if (in.size() - pos < n) throw std::runtime_error("engine state: the data end too early (truncated?)");
+    std::memcpy(p, in.data() + pos, n);
+    pos += n;
+  }
+  template <class T>
+  void get(T& v) {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+      raw(&v, sizeof v);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      raw(v.data(), 3 * sizeof(double));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      std::uint64_t n = 0;
+      get(n);
+      if (n > in.size() - pos) throw std::runtime_error("engine state: a string runs past the end");
+      v.assign(reinterpret_cast<const char*>(in.data() + pos), n);
+      pos += n;
+    } else {
+      static_assert(sizeof(T) == 0, "no reader");
+    }
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    get(n);
+    if (n > in.size() - pos) throw std::runtime_error("engine state: an array runs past the end");
+    v.resize(n);
+    for (T& x : v) get(x);
+  }
+};
+
+// One function lists the fields for both directions, so writer and reader cannot drift apart.
+template <class IO, class S, class F>
+void fields(IO& io, S& s, F&& item) {
+  auto& st = s.set;
+  for (auto& z : st.sizes) {
+    item(io, z.radius); item(io, z.density); item(io, z.hertz); item(io, z.shear_modulus); item(io, z.poisson);
+  }
+  for (auto& row : st.pairs)
+    for (auto& q : row) {
+      item(io, q.kn); item(io, q.ks);
+      for (auto* b : {&q.bn, &q.bs}) { item(io, b->e1); item(io, b->lam1); item(io, b->e2); item(io, b->lam2); }
+      item(io, q.mu_p); item(io, q.mu_a); item(io, q.coh_p); item(io, q.coh_a); item(io, q.lmin);
+    }
+  item(io, st.damp_frac); item(io, st.damp_freq); item(io, st.damp_mass); item(io, st.damp_stiff);
+  item(io, st.fraction); item(io, st.gravity); item(io, st.gain); item(io, st.edmax); item(io, st.servo_mode);
+  item(io, st.two_d); item(io, st.integration); item(io, st.constants_mode); item(io, st.binder_tension);
+  item(io, st.law_name); item(io, st.overlap_limit); item(io, st.capacity); item(io, st.nbox);
+  item(io, s.cell); item(io, s.shear_step);
+  for (auto& r : s.rate) item(io, r);
+  for (auto& r : s.grid_rate) item(io, r);
+  for (auto& r : s.applied_rate) item(io, r);
+  for (auto& r : s.strain) item(io, r);
+  for (int k = 0; k < 9; ++k) item(io, s.stress.data()[k]);
+  item(io, s.cycle); item(io, s.time); item(io, s.last_dt);
+}
+
+template <class IO, class P>
+void particle_fields(IO& io, P& p) {
+  io.vec(p.pos); io.vec(p.vel); io.vec(p.spin); io.vec(p.force); io.vec(p.torque);
+  io.vec(p.radius); io.vec(p.mass); io.vec(p.inertia); io.vec(p.size_type); io.vec(p.surf_type);
+  io.vec(p.fixed); io.vec(p.disp_since_save); io.vec(p.rot_since_save); io.vec(p.rotation);
+}
+
+template <class IO, class C>
+void contact_fields(IO& io, C& c) {
+  io.vec(c.a); io.vec(c.b); io.vec(c.normal); io.vec(c.branch); io.vec(c.gap); io.vec(c.fn); io.vec(c.fs);
+  io.vec(c.force_on_b); io.vec(c.torque_a); io.vec(c.torque_b); io.vec(c.type); io.vec(c.sliding);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> Engine::serialize() const {
+  const EngineState& s = impl_->s;
+  std::vector<std::uint8_t> out;
+  Writer w{out};
+  w.raw(kMagic, sizeof kMagic);
+  fields(w, s, [](Writer& io, const auto& v) { io.put(v); });
+  std::ostringstream rng;
+  rng << s.rng;
+  w.put(rng.str());
+  particle_fields(w, s.p);
+  contact_fields(w, s.c);
+  w.put(static_cast<std::uint64_t>(sizeof(ContactState)));
+  w.put(static_cast<std::uint64_t>(s.c.state.size()));
+  for (const ContactState& cs : s.c.state) w.raw(static_cast<const void*>(&cs), sizeof cs);
+  return out;
+}
+
+void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
+  EngineState s;
+  Reader r{bytes};
+  char magic[8];
+  r.raw(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0)
+    throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
+  fields(r, s, [](Reader& io, auto& v) { io.get(v); });
+  std::string rng;
+  r.get(rng);
+  std::istringstream is(rng);
+  is >> s.rng;
+  if (!is) throw std::runtime_error("engine state: the random generator state is malformed");
+  particle_fields(r, s.p);
+  contact_fields(r, s.c);
+  std::uint64_t size = 0, n = 0;
+  r.get(size);
+  r.get(n);
+  if (size != sizeof(ContactState))
+    throw std::runtime_error(fmt::format("engine state: contact history of {} bytes, this build uses {}", size,
+                                         sizeof(ContactState)));
+  if (n != s.c.a.size()) throw std::runtime_error("engine state: contact arrays disagree in length");
+  s.c.state.resize(n);
+  for (ContactState& cs : s.c.state) r.raw(static_cast<void*>(&cs), sizeof cs);
+  if (r.pos != bytes.size()) throw std::runtime_error("engine state: trailing bytes after the state");
+  const auto np = s.p.pos.size();
+  for (std::size_t len : {s.p.vel.size(), s.p.radius.size(), s.p.fixed.size(), s.p.rotation.size()})
+    if (len != np) throw std::runtime_error("engine state: particle arrays disagree in length");
+  restore(s);
+}
+
+}  // namespace asbal::dem

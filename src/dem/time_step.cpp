@@ -1,0 +1,74 @@
+// Time step (model.md §6) and the per-pair contact constants derived from the settings.
+#include <cmath>
+#include <stdexcept>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+namespace {
+
+BinderConstants as_given(const Burgers& b) { return {b.e1, b.lam1, b.e2, b.lam2}; }
+
+}  // namespace
+
+void Engine::Impl::prepare() {
+  const Settings& st = s.set;
+  constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
+  const double step = dt();
+  for (int sa = 1; sa <= kTypes; ++sa)
+    for (int sb = 1; sb <= kTypes; ++sb) {
+      const SurfacePair& sp = st.pairs[sa - 1][sb - 1];
+      lmin[sa - 1][sb - 1] = sp.lmin;
+      for (int za = 1; za <= kTypes; ++za)
+        for (int zb = 1; zb <= kTypes; ++zb) {
+          PairConstants& c = constants[pair_index(sa, sb, za, zb)];
+          const SizeType& A = st.sizes[za - 1];
+          const SizeType& B = st.sizes[zb - 1];
+          c.kn = sp.kn;
+          c.ks = sp.ks;
+          c.mu_p = sp.mu_p;
+          c.mu_a = sp.mu_a;
+          c.coh_p = sp.coh_p;
+          c.coh_a = sp.coh_a;
+          c.lmin = sp.lmin;
+          c.binder_tension = st.binder_tension;
+          c.integration = st.integration;
+          if (st.constants_mode == static_cast<int>(ConstantsMode::FromBinderFilm) && sp.lmin > 0) {
+            const double area = binder_area(A.radius, B.radius, sp.lmin);
+            c.binder_n = from_binder_film({sp.bn.e1, sp.bn.lam1, sp.bn.e2, sp.bn.lam2}, area, sp.lmin, false);
+            c.binder_s = from_binder_film({sp.bs.e1, sp.bs.lam1, sp.bs.e2, sp.bs.lam2}, area, sp.lmin, true);
+          } else {
+            c.binder_n = as_given(sp.bn);
+            c.binder_s = as_given(sp.bs);
+          }
+          if (A.hertz || B.hertz) {  // a size type without HERTZ borrows the other's G, ν
+            const SizeType& a = A.hertz ? A : B;
+            const SizeType& b = B.hertz ? B : A;
+            c.hertz = {true, a.shear_modulus, a.poisson, b.shear_modulus, b.poisson};
+          }
+          if (step > 0) dem::prepare(c, step);
+        }
+    }
+}
+
+double Engine::Impl::dt() const {
+  const Settings& st = s.set;
+  std::array<bool, kTypes> present{};
+  for (auto z : s.p.size_type) present[z - 1] = true;
+  const bool any = s.p.size() > 0;
+  double mmin = 0;
+  for (int z = 0; z < kTypes; ++z) {
+    const SizeType& t = st.sizes[z];
+    if ((any && !present[z]) || t.radius <= 0 || t.density <= 0) continue;
+    const double m = t.density * (4.0 / 3.0) * M_PI * t.radius * t.radius * t.radius;
+    if (mmin == 0 || m < mmin) mmin = m;
+  }
+  double kmax = 0;
+  for (const auto& row : st.pairs)
+    for (const auto& sp : row) kmax = std::max(kmax, sp.kn);
+  if (mmin <= 0 || kmax <= 0) return 0;
+  return st.fraction * 2.0 * std::sqrt(mmin / kmax);
+}
+
+}  // namespace asbal::dem

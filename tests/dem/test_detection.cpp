@@ -1,0 +1,141 @@
+// Contact detection: periodic images through every face, edge and corner, the shear step, and the
+// cell list against an independent all-pairs search over all 27 images.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+#include "dem/contact_detection.hpp"
+#include "test_engine_support.hpp"
+
+namespace asbal::dem {
+namespace {
+
+void add(Particles& p, const Vec3& x, double r, int surf = 1) {
+  p.pos.push_back(x);
+  p.radius.push_back(r);
+  p.surf_type.push_back(static_cast<std::int8_t>(surf));
+}
+
+LminTable uniform_lmin(double l) {
+  LminTable t{};
+  for (auto& row : t) row.fill(l);
+  return t;
+}
+
+// All 27 images tried explicitly (no nearest-image arithmetic shared with the engine).
+std::set<std::pair<int, int>> all_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g) {
+  std::set<std::pair<int, int>> out;
+  for (int a = 0; a < p.size(); ++a)
+    for (int b = a + 1; b < p.size(); ++b) {
+      double best = 1e300;
+      for (int iy = -1; iy <= 1; ++iy)
+        for (int ix = -1; ix <= 1; ++ix)
+          for (int iz = -1; iz <= 1; ++iz) {
+            const Vec3 img = p.pos[b] + Vec3(ix * g.L.x() + iy * g.step, iy * g.L.y(), iz * g.L.z());
+            best = std::min(best, (img - p.pos[a]).norm());
+          }
+      // the x shift by the step can need one more x image
+      for (int iy : {-1, 1})
+        for (int ix : {-2, 2})
+          for (int iz = -1; iz <= 1; ++iz) {
+            const Vec3 img = p.pos[b] + Vec3(ix * g.L.x() + iy * g.step, iy * g.L.y(), iz * g.L.z());
+            best = std::min(best, (img - p.pos[a]).norm());
+          }
+      if (within_contact_range(best, p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1]))
+        out.insert({a, b});
+    }
+  return out;
+}
+
+std::set<std::pair<int, int>> as_set(const PairList& l) {
+  std::set<std::pair<int, int>> s;
+  for (std::size_t i = 0; i < l.size(); ++i) s.insert({l.a[i], l.b[i]});
+  return s;
+}
+
+TEST(Detection, ContactThroughEveryFaceEdgeAndCorner) {
+  // 26 directions: 6 faces, 12 edges, 8 corners of a 10-cube; sphere a sits next to that boundary,
+  // b's centre is 1.9 away beyond it (R = 1: overlap 0.1). Exact to 1e-12.
+  const CellGeom g{Vec3(10, 10, 10), 0};
+  int cases = 0;
+  for (int ux = -1; ux <= 1; ++ux)
+    for (int uy = -1; uy <= 1; ++uy)
+      for (int uz = -1; uz <= 1; ++uz) {
+        if (!ux && !uy && !uz) continue;
+        const Vec3 u = Vec3(ux, uy, uz).normalized();
+        Particles p;
+        const Vec3 a = Vec3(5, 5, 5) + 4.5 * Vec3(ux, uy, uz);
+        Vec3 b = a + 1.9 * u;
+        g.wrap(b);
+        add(p, a, 1.0);
+        add(p, b, 1.0);
+        BinGrid grid;
+        PairList pairs;
+        find_contact_pairs(p, uniform_lmin(0), g, 1, grid, pairs);
+        ASSERT_EQ(pairs.size(), 1u) << ux << uy << uz;
+        const Vec3 d = g.min_image(p.pos[1] - p.pos[0]);
+        EXPECT_NEAR((d - 1.9 * u).norm(), 0, 1e-12);
+        ++cases;
+      }
+  EXPECT_EQ(cases, 26);
+}
+
+TEST(Detection, ContactAcrossTheShearedBoundary) {
+  // Step 3.7: b's image below the bottom face is at (xb − 3.7, yb − 10); a touches that image
+  // (separation (0.6, −1.8, 0), |d| = 1.897 < 2) but not the unshifted one (dx = 4.3).
+  const CellGeom g{Vec3(10, 10, 10), 3.7};
+  Particles p;
+  add(p, Vec3(2, 0.5, 5), 1.0);
+  add(p, Vec3(2.6 + 3.7, 10 - 1.3, 5), 1.0);
+  BinGrid grid;
+  PairList pairs;
+  find_contact_pairs(p, uniform_lmin(0), g, 1, grid, pairs);
+  ASSERT_EQ(pairs.size(), 1u);
+  const Vec3 d = g.min_image(p.pos[1] - p.pos[0]);
+  EXPECT_NEAR((d - Vec3(0.6, -1.8, 0)).norm(), 0, 1e-12);
+  const CellGeom unsheared{Vec3(10, 10, 10), 0};
+  find_contact_pairs(p, uniform_lmin(0), unsheared, 1, grid, pairs);
+  EXPECT_EQ(pairs.size(), 0u);
+}
+
+TEST(Detection, CellListEqualsAllPairsOn100DenseConfigurations) {
+  testing::TestRng rng{12345};
+  long total = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vec3 L(8 + 8 * rng(), 8 + 8 * rng(), 8 + 8 * rng());
+    const CellGeom g{L, (rng() - 0.5) * 3 * L.x()};
+    Particles p;
+    const int n = 150 + static_cast<int>(100 * rng());
+    for (int i = 0; i < n; ++i) {
+      const double r = rng() < 0.3 ? 1.0 : 0.6;
+      Vec3 x(rng() * L.x(), rng() * L.y(), rng() * L.z());
+      add(p, x, r, 1 + static_cast<int>(2 * rng()));
+    }
+    LminTable lmin = uniform_lmin(0);
+    lmin[0][0] = 0.2;
+    lmin[0][1] = lmin[1][0] = 0.1;
+    BinGrid grid;
+    PairList pairs;
+    find_contact_pairs(p, lmin, g, 1 + trial % 2, grid, pairs);
+    const auto expected = all_pairs(p, lmin, g);
+    ASSERT_EQ(as_set(pairs), expected) << "trial " << trial;
+    for (std::size_t i = 1; i < pairs.size(); ++i)  // sorted by (a, b)
+      ASSERT_TRUE(std::make_pair(pairs.a[i - 1], pairs.b[i - 1]) < std::make_pair(pairs.a[i], pairs.b[i]));
+    total += static_cast<long>(expected.size());
+  }
+  EXPECT_GT(total, 100 * 150);  // dense: more than one contact per particle on average
+}
+
+TEST(Detection, CellTooSmallIsAnError) {
+  const CellGeom g{Vec3(3, 10, 10), 0};
+  Particles p;
+  add(p, Vec3(1, 1, 1), 1.0);
+  add(p, Vec3(2, 5, 5), 1.0);
+  BinGrid grid;
+  PairList pairs;
+  EXPECT_THROW(find_contact_pairs(p, uniform_lmin(0), g, 1, grid, pairs), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace asbal::dem

@@ -1,0 +1,79 @@
+// Private contact laws for the engine's tests (the real law is tested in test_contact*.cpp).
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "dem/contact_law.hpp"
+#include "dem/engine.hpp"
+
+namespace asbal::dem::testing {
+
+// Frictionless elastic spheres, total form: fn = kn·overlap (a conservative force).
+class ElasticLaw : public ContactLaw {
+ public:
+  std::string name() const override { return "test-elastic"; }
+  ContactResult update(const ContactGeometry& g, const PairConstants& c, double, ContactState& s) const override {
+    ContactResult r;
+    if (g.gap > 0) {
+      s = ContactState{};
+      return r;
+    }
+    r.type = ContactType::TypeI;
+    r.fn = c.kn * (-g.gap);
+    r.force_on_b = r.fn * g.normal;
+    return r;
+  }
+};
+
+// A bonded elastic network: every pair found in range keeps a normal spring of rest gap = its gap
+// when found (tension allowed) and an incremental shear spring. An elastic solid for servo tests.
+class BondedLaw : public ContactLaw {
+ public:
+  std::string name() const override { return "test-bonded"; }
+  ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) const override {
+    if (s.last_type == ContactType::None) {
+      s.uk_n = g.gap;  // rest gap
+      s.last_type = ContactType::TypeI;
+    }
+    ContactResult r;
+    r.type = ContactType::TypeI;
+    r.fn = c.kn * (s.uk_n - g.gap);
+    const Vec3 vt = g.rel_velocity - g.rel_velocity.dot(g.normal) * g.normal;
+    s.fs_agg -= c.ks * vt * dt;
+    s.fs_agg -= s.fs_agg.dot(g.normal) * g.normal;
+    r.fs = s.fs_agg;
+    r.force_on_b = r.fn * g.normal + r.fs;
+    r.torque_a = g.ra * r.fs.cross(g.normal);
+    r.torque_b = g.rb * r.fs.cross(g.normal);
+    return r;
+  }
+};
+
+class NanLaw : public ContactLaw {
+ public:
+  std::string name() const override { return "test-nan"; }
+  ContactResult update(const ContactGeometry& g, const PairConstants&, double, ContactState&) const override {
+    ContactResult r;
+    r.type = ContactType::TypeI;
+    r.fn = std::numeric_limits<double>::quiet_NaN();
+    r.force_on_b = r.fn * g.normal;
+    return r;
+  }
+};
+
+// Splitmix-style portable uniform numbers for test configurations.
+struct TestRng {
+  std::uint64_t x;
+  double operator()() {
+    x += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = x;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+};
+
+}  // namespace asbal::dem::testing
