@@ -16,12 +16,12 @@ double binder_area(double ra, double rb, double lmin) {
   return std::numbers::pi * x2;
 }
 
+// A_pp = π [2(Ra² + Rb²)D² − D⁴ − (Ra² − Rb²)²]/(4D²), factored as
+// π ((Ra+Rb)² − D²)(D² − (Ra−Rb)²)/(4D²) so that small overlaps lose no digits.
 double dry_area(double ra, double rb, double distance) {
-  const double d = distance;
-  if (!(d < ra + rb) || !(d > std::abs(ra - rb))) return 0;
-  const double d2 = d * d, dr = ra * ra - rb * rb;
-  const double y2 = (2 * (ra * ra + rb * rb) * d2 - d2 * d2 - dr * dr) / (4 * d2);
-  return y2 > 0 ? std::numbers::pi * y2 : 0;
+  const double d = distance, s = ra + rb, m = std::abs(ra - rb);
+  if (!(d < s) || !(d > m)) return 0;
+  return std::numbers::pi * ((s - d) * (s + d)) * ((d - m) * (d + m)) / (4 * d * d);
 }
 
 }  // namespace asbal::dem
