@@ -53,7 +53,12 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
 
 template <class F>
 void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
-  const auto wrapi = [](int i, int m) { return ((i % m) + m) % m; };
+  const auto wrapi = [](int i, int m) {  // i is within a few periods of [0, m)
+    while (i < 0) i += m;
+    while (i >= m) i -= m;
+    return i;
+  };
+  const double step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
   std::array<int, 64> bins{};
   int nb = 0;
   const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
@@ -62,8 +67,8 @@ void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, 
   const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
   for (int iy = y0; iy <= y1; ++iy) {
     double shift = 0;  // particles of rows beyond the y faces are seen through the shear step
-    if (iy < 0) shift = g.step;
-    if (iy >= n[1]) shift = -g.step;
+    if (iy < 0) shift = step;
+    if (iy >= n[1]) shift = -step;
     const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
     const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
     const int ry = wrapi(iy, n[1]);

@@ -131,6 +131,13 @@ void Engine::fix_all(const std::array<bool, 6>& flags) {
 void Engine::zero_velocities() {
   std::fill(impl_->s.p.vel.begin(), impl_->s.p.vel.end(), Vec3::Zero());
 }
+void Engine::set_velocity(int particle, const Vec3& v, const Vec3& w) {
+  Particles& p = impl_->s.p;
+  if (particle < 0 || particle >= p.size())
+    throw std::invalid_argument(fmt::format("particle {} does not exist (there are {})", particle + 1, p.size()));
+  p.vel[particle] = v;
+  p.spin[particle] = w;
+}
 void Engine::set_2d(bool on) { impl_->s.set.two_d = on; }
 
 void Engine::set_binder_integration(BinderIntegration b) { impl_->s.set.integration = b; }

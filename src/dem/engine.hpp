@@ -140,6 +140,7 @@ class Engine {
   void fix(int particle, const std::array<bool, 6>& flags);
   void fix_all(const std::array<bool, 6>& flags);
   void zero_velocities();                      // ZERO (translational)
+  void set_velocity(int particle, const Vec3& v, const Vec3& spin);  // fluctuating velocity (extension)
   void set_2d(bool on);                        // 2-D: motion in the x–y plane only
 
   // --- extensions ------------------------------------------------------------------------------

@@ -113,6 +113,14 @@ void contact_fields(IO& io, C& c) {
   io.vec(c.force_on_b); io.vec(c.torque_a); io.vec(c.torque_b); io.vec(c.type); io.vec(c.sliding);
 }
 
+// The contact law's history, field by field (no padding bytes in the stream).
+static_assert(sizeof(ContactState) == 128, "ContactState changed: list its fields in history() below");
+template <class IO, class H, class F>
+void history(IO& io, H& h, F&& item) {
+  item(io, h.fn_agg); item(io, h.fs_agg); item(io, h.fn_bind); item(io, h.uk_n); item(io, h.fs_bind);
+  item(io, h.uk_s); item(io, h.last_normal); item(io, h.last_type);
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> Engine::serialize() const {
@@ -126,9 +134,8 @@ std::vector<std::uint8_t> Engine::serialize() const {
   w.put(rng.str());
   particle_fields(w, s.p);
   contact_fields(w, s.c);
-  w.put(static_cast<std::uint64_t>(sizeof(ContactState)));
   w.put(static_cast<std::uint64_t>(s.c.state.size()));
-  for (const ContactState& cs : s.c.state) w.raw(static_cast<const void*>(&cs), sizeof cs);
+  for (const ContactState& cs : s.c.state) history(w, cs, [](Writer& io, const auto& v) { io.put(v); });
   return out;
 }
 
@@ -147,15 +154,11 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (!is) throw std::runtime_error("engine state: the random generator state is malformed");
   particle_fields(r, s.p);
   contact_fields(r, s.c);
-  std::uint64_t size = 0, n = 0;
-  r.get(size);
+  std::uint64_t n = 0;
   r.get(n);
-  if (size != sizeof(ContactState))
-    throw std::runtime_error(fmt::format("engine state: contact history of {} bytes, this build uses {}", size,
-                                         sizeof(ContactState)));
   if (n != s.c.a.size()) throw std::runtime_error("engine state: contact arrays disagree in length");
   s.c.state.resize(n);
-  for (ContactState& cs : s.c.state) r.raw(static_cast<void*>(&cs), sizeof cs);
+  for (ContactState& cs : s.c.state) history(r, cs, [](Reader& io, auto& v) { io.get(v); });
   if (r.pos != bytes.size()) throw std::runtime_error("engine state: trailing bytes after the state");
   const auto np = s.p.pos.size();
   for (std::size_t len : {s.p.vel.size(), s.p.radius.size(), s.p.fixed.size(), s.p.rotation.size()})
