@@ -16,7 +16,7 @@ double wlf_log_shift(double T_C, double Td_C, double C1, double C2) {
   const double d = T_C - Td_C;
   if (C2 + d <= 0.0)
     throw std::invalid_argument(fmt::format("WLF shift undefined at T = {} °C (C2 + T − Td = {} ≤ 0)", T_C, C2 + d));
-  return -C1 * d / (C2 + d);
+  return 0.0 - C1 * d / (C2 + d);  // +0 at Td, not −0
 }
 
 double arrhenius_log_shift(double T_C, double Td_C, double Ea_J_per_mol, double R_J_per_molK) {
