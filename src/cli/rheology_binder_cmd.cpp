@@ -203,7 +203,8 @@ void add_mastercurve(CLI::App& rheology) {
   add_data_option(sub, o->data, o->data_opt);
   sub->add_flag("--json", o->json, "print a JSON object instead of the text report");
   sub->footer(
-      "Model: |G*| = Gg [1 + (wc/w)^v]^(-w/v), delta = 90 w / [1 + (w/wc)^v]; CA: w = 1, v = log2/R.\n"
+      "Model: |G*| = Gg [1 + (wc/om)^v]^(-w/v), delta = 90 w / [1 + (om/wc)^v], om the reduced frequency; CA: w = 1, "
+      "v = log2/R.\n"
       "The reduced frequency is 2 pi f a(T)/a(Tref) with AAB-1's shifts (WLF above Td = -11.6 C, Arrhenius "
       "below).\nAAB-1's printed parameters (Gg 8.91e8 Pa, wc 0.010715 rad/s, R 1.76) do not reproduce its own "
       "sweep; --fit shows by how much.");
