@@ -10,24 +10,24 @@ void Engine::Impl::servo(const ServoTargets& t) {
   const Settings& st = s.set;
   const Eigen::Matrix3d& sg = s.stress;
   auto clip = [&](double e) { return st.edmax > 0 ? std::clamp(e, -st.edmax, st.edmax) : e; };
-  // mode 0: ė ← ė + g·error; mode 1: ė = base + g·error (base: the GRID rates' deviatoric part for S0, else 0)
-  auto control = [&](int k, double error, double base) {
-    const double u = st.gain * error;
-    s.rate[k] = clip(st.servo_mode == 1 ? base + u : s.rate[k] + u);
+  // mode 0: ė ← ė + g·error; mode 1: ė = g·error; then |ė| ≤ edmax
+  auto servo_rate = [&](double rate, double error) {
+    return clip(st.servo_mode == 1 ? st.gain * error : rate + st.gain * error);
   };
-  const double grid_mean = (s.grid_rate[0] + s.grid_rate[1] + s.grid_rate[2]) / 3.0;
-  if (t.s0) {
-    const double e = *t.s0 - sg.trace() / 3.0;
-    for (int k = 0; k < 3; ++k) control(k, e, s.grid_rate[k] - grid_mean);
+  if (t.s0) {  // the mean rate is controlled; the deviatoric rates stay as they are
+    const double mean = (s.rate[0] + s.rate[1] + s.rate[2]) / 3.0;
+    const double shift = servo_rate(mean, *t.s0 - sg.trace() / 3.0) - mean;
+    for (int k = 0; k < 3; ++k) s.rate[k] += shift;
   }
-  if (t.s1ms2) {
-    const double e = *t.s1ms2 - 0.5 * (sg(0, 0) + sg(1, 1));
-    control(0, e, 0);
-    control(1, e, 0);
+  if (t.s1ms2) {  // the mean lateral rate is controlled; ed11 − ed22 is kept
+    const double mean = 0.5 * (s.rate[0] + s.rate[1]);
+    const double shift = servo_rate(mean, *t.s1ms2 - 0.5 * (sg(0, 0) + sg(1, 1))) - mean;
+    s.rate[0] += shift;
+    s.rate[1] += shift;
   }
-  if (t.s11) control(0, *t.s11 - sg(0, 0), 0);
-  if (t.s22) control(1, *t.s22 - sg(1, 1), 0);
-  if (t.s33) control(2, *t.s33 - sg(2, 2), 0);
+  if (t.s11) s.rate[0] = servo_rate(s.rate[0], *t.s11 - sg(0, 0));
+  if (t.s22) s.rate[1] = servo_rate(s.rate[1], *t.s22 - sg(1, 1));
+  if (t.s33) s.rate[2] = servo_rate(s.rate[2], *t.s33 - sg(2, 2));
 }
 
 }  // namespace asbal::dem

@@ -101,7 +101,7 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   // 1000 spheres placed without overlap, then grown by 10 %: the overlaps' elastic energy turns into
   // motion. Undamped, frictionless, linear springs: the leapfrog invariant
   // E_n = Σ ½ m v(n−½)·v(n+½) + Σ ½ kn δ(x_n)² stays constant up to contact onsets; 1e-3 relative.
-  // 10,000 cycles (2,000 under sanitizers, to stay within seconds).
+  // 10,000 cycles (2,000 under sanitizers, to stay within seconds); FRACTION 0.02.
   const int n = 1000;
   Engine e(30, 30, 30, 0, n, 7);
   e.set_radius(1, 1.0);
@@ -109,7 +109,7 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   e.set_radius(1, 1.1);
   e.set_density(1, 1.0);
   e.set_normal(1, 1, 100.0, {});
-  e.set_fraction(getenv("FRAC") ? atof(getenv("FRAC")) : 0.02);
+  e.set_fraction(0.02);  // the error scales as Δt²: 3.5e-3 at the decks' 0.05, 5.2e-4 at 0.02, 9e-5 at 0.01
   e.set_contact_law(std::make_shared<testing::ElasticLaw>());
   const long cycles = kSanitized ? 2000 : 10000;
   const double kn = 100.0;
@@ -131,7 +131,6 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   EXPECT_GT(e0, 0);
   EXPECT_GT(ke_max, 0.5 * e0);  // the energy really moved into the motion
   EXPECT_LT(worst / e0, 1e-3);
-  printf("worst %g ke_max/e0 %g\n", worst / e0, ke_max / e0);
 }
 
 // A small compacted-and-tested run with the real "asbal" law (binder, friction, servo).
