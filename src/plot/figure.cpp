@@ -15,6 +15,16 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+// Fontconfig (loaded by cairo's text) keeps its configuration for the life of the process; under
+// LeakSanitizer that shows as a leak at exit in every program that draws text. Suppress only that
+// (defined here so that any program that saves a plot links it).
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+extern "C" const char* __lsan_default_options();
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
+
 namespace asbal::plot {
 
 Series& Axes::add(std::string name, std::vector<double> x, std::vector<double> y, Style style) {
@@ -118,18 +128,22 @@ TickLabels labels_for(const std::vector<double>& ticks, Scale s) {
   return out;
 }
 
+std::vector<double> ticks_of(Scale s, double lo, double hi) {
+  return s == Scale::Log ? log_ticks(lo, hi) : linear_ticks(lo, hi);
+}
+
 void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, double h, double fs) {
-  const double left = x0 + 7.5 * fs, right = x0 + w - 1.6 * fs, top = y0 + 1.8 * fs, bottom = y0 + h - 3.6 * fs;
-  if (right <= left || bottom <= top) return;
   const auto xr = ax.xrange ? *ax.xrange : data_range(ax, true);
   const auto yr = ax.yrange ? *ax.yrange : data_range(ax, false);
+  const auto xt = ticks_of(ax.xscale, xr.first, xr.second), yt = ticks_of(ax.yscale, yr.first, yr.second);
+  const auto xl = labels_for(xt, ax.xscale), yl = labels_for(yt, ax.yscale);
+  double label_w = 0;  // the widest y tick label sets the left margin
+  for (const auto& [base, sup] : yl.text) label_w = std::max(label_w, label_width(cr, base, sup, 0.9 * fs));
+  cairo_set_font_size(cr, fs);
+  const double left = x0 + 2.4 * fs + label_w, right = x0 + w - 1.6 * fs, top = y0 + 1.8 * fs, bottom = y0 + h - 3.6 * fs;
+  if (right <= left || bottom <= top) return;
   const AxisMap mx{ax.xscale, xr.first, xr.second, left, right}, my{ax.yscale, yr.first, yr.second, bottom, top};
   if (!(mx.f(xr.second) > mx.f(xr.first)) || !(my.f(yr.second) > my.f(yr.first))) return;
-
-  auto ticks_of = [](const AxisMap& m) {
-    return m.scale == Scale::Log ? log_ticks(m.lo, m.hi) : linear_ticks(m.lo, m.hi);
-  };
-  const auto xt = ticks_of(mx), yt = ticks_of(my);
 
   // Grid (with log minor lines), frame.
   cairo_set_line_width(cr, 0.5);
@@ -156,7 +170,6 @@ void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, dou
   cairo_stroke(cr);
 
   // Tick labels and the axis labels.
-  const auto xl = labels_for(xt, ax.xscale), yl = labels_for(yt, ax.yscale);
   for (std::size_t i = 0; i < xt.size(); ++i) {
     cairo_move_to(cr, mx(xt[i]), bottom), cairo_line_to(cr, mx(xt[i]), bottom - 0.4 * fs), cairo_stroke(cr);
     label_at(cr, xl.text[i].first, xl.text[i].second, mx(xt[i]), bottom + 1.3 * fs, 0.5, 0.9 * fs);
@@ -170,7 +183,7 @@ void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, dou
   cairo_set_font_size(cr, fs);
   text_at(cr, ax.xlabel, 0.5 * (left + right), bottom + 2.9 * fs, 0.5, 0);
   cairo_save(cr);
-  cairo_translate(cr, x0 + 1.4 * fs, 0.5 * (top + bottom));
+  cairo_translate(cr, left - label_w - 1.2 * fs, 0.5 * (top + bottom));
   cairo_rotate(cr, -std::numbers::pi / 2);
   text_at(cr, ax.ylabel, 0, 0, 0.5, 0);
   cairo_restore(cr);
@@ -221,7 +234,10 @@ void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, dou
     tw = std::max(tw, e.x_advance);
   }
   const double row = 1.2 * fs, bw = tw + 3.2 * fs, bh = row * static_cast<double>(named.size()) + 0.5 * fs;
-  const double bx = right - bw - 0.5 * fs, by = top + 0.5 * fs;
+  const bool at_left = ax.legend_corner == Corner::TopLeft || ax.legend_corner == Corner::BottomLeft;
+  const bool at_top = ax.legend_corner == Corner::TopLeft || ax.legend_corner == Corner::TopRight;
+  const double bx = at_left ? left + 0.5 * fs : right - bw - 0.5 * fs;
+  const double by = at_top ? top + 0.5 * fs : bottom - bh - 0.5 * fs;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_rectangle(cr, bx, by, bw, bh);
   cairo_fill_preserve(cr);

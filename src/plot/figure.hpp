@@ -20,6 +20,7 @@ namespace asbal::plot {
 
 enum class Scale { Linear, Log };  // log: base 10; non-positive values are left out
 enum class Style { Line, Markers, LineAndMarkers };
+enum class Corner { TopRight, TopLeft, BottomRight, BottomLeft };
 
 struct Series {
   std::string name;  // legend entry; empty: not in the legend
@@ -31,7 +32,8 @@ struct Axes {
   std::string xlabel, ylabel;
   Scale xscale = Scale::Linear, yscale = Scale::Linear;
   std::optional<std::pair<double, double>> xrange, yrange;  // unset: the data's, widened to ticks
-  bool legend = true;
+  bool legend = true;  // of the named series, inside the frame
+  Corner legend_corner = Corner::TopRight;
   std::vector<Series> series;
 
   // Throws std::invalid_argument when x and y differ in length.

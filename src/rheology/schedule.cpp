@@ -142,6 +142,7 @@ std::vector<Sample> run(Run state, const Schedule& sch, double dt, Evaluation ho
   std::vector<Sample> out;
   const double t0 = sch.t_begin();
   double strain = 0, old_rate = 0;
+  out.push_back({t0, 0, 0, state.stress(0)});  // at rest before the first stage
   for (const Stage& st : sch.stages) {
     state.begin(old_rate, st.rate);
     old_rate = st.rate;

@@ -34,6 +34,7 @@ Schedule read_schedule(const std::string& path);
 
 // One output row. At every stage boundary two rows share the time: the end of the old stage (old
 // rate) and the start of the new one (new rate); a Kelvin element's stress jump η Δε̇ shows there.
+// The first row is the element at rest before the schedule starts (rate 0).
 struct Sample {
   double t;       // s
   double strain;  // total strain

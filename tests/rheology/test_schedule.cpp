@@ -132,13 +132,19 @@ TEST(Schedule, MaxwellLoadingAndKelvinRateJump) {
   EXPECT_EQ(at60[1].rate, 0);
   EXPECT_NEAR(at60[1].stress - at60[0].stress, -1e7, 1e-12 * 1e7);
   EXPECT_NEAR(at60[1].stress, 1e8 * 0.06, 1e-6);
+  // and the schedule opens with the jump from rest, 0 → λ ε̇ = 1e7 Pa.
+  EXPECT_EQ(k[0].stress, 0);
+  EXPECT_NEAR(k[1].stress, 1e7, 1e-12 * 1e7);
 }
 
 TEST(Schedule, SamplingGridAndBoundaryRows) {
-  // dt = 0.1 s over 300 s: 3000 intervals, plus one extra row at each of the 7 inner boundaries.
+  // dt = 0.1 s over 300 s: 3000 intervals, plus one extra row at each of the 7 inner boundaries
+  // and the rest row before t = 0.
   const auto v = r::respond(r::element_set("burgers1").element, r::dissertation_schedule(), 0.1);
-  EXPECT_EQ(v.size(), 3001u + 7u);
+  EXPECT_EQ(v.size(), 3001u + 7u + 1u);
   EXPECT_EQ(v.front().t, 0);
+  EXPECT_EQ(v.front().rate, 0);
+  EXPECT_EQ(v[1].rate, 1e-3);
   EXPECT_EQ(v.back().t, 300);
   for (std::size_t i = 1; i < v.size(); ++i) EXPECT_GE(v[i].t, v[i - 1].t);
   // Final strain: 0.06 − 0.06 + 0.04 − 0.04 − 0.05 = −0.05.
