@@ -58,7 +58,10 @@ std::span<const CsvColumn> csv_columns() { return kColumns; }
 
 std::string csv_header() {
   std::string s;
-  for (const auto& c : kColumns) s += (s.empty() ? "" : ",") + std::string(c.name);
+  for (const auto& c : kColumns) {
+    if (!s.empty()) s += ',';
+    s += c.name;
+  }
   return s;
 }
 

@@ -378,8 +378,9 @@ RunSummary Interpreter::run() {
       if (c.id != CommandId::Start && c.id != CommandId::Restart && c.id != CommandId::Log) s.echo(c);
       kHandlers[static_cast<std::size_t>(c.id)].run(s, c);
     } catch (const dem::NumericalError& e) {
-      std::string msg = fmt::format("{}:{}: {}: {} (cycle {}{})", s.deck.file, c.line, c.source, e.what(), e.cycle(),
-                                    e.particle() >= 0 ? fmt::format(", particle {}", e.particle() + 1) : "");
+      std::string what = e.what();
+      if (what.find("cycle") == std::string::npos) what += fmt::format(" (cycle {})", e.cycle());
+      std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, c.source, what);
       s.log->line("error: " + msg);
       throw std::runtime_error(msg);
     } catch (const std::exception& e) {

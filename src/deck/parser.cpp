@@ -21,7 +21,10 @@ std::string trim(std::string_view s) {
 
 std::string names_of(std::span<const Keyword> k) {
   std::string s;
-  for (std::size_t i = 0; i < k.size(); ++i) s += (i ? ", " : "") + std::string(k[i].name);
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    if (i) s += ", ";
+    s += k[i].name;
+  }
   return s;
 }
 
@@ -167,7 +170,10 @@ FormResult try_form(const CommandSpec& spec, const Form& form, const std::vector
   }
   if (pos < w.size()) {
     std::string extra;
-    for (std::size_t i = pos; i < w.size(); ++i) extra += (i > pos ? " " : "") + w[i];
+    for (std::size_t i = pos; i < w.size(); ++i) {
+      if (i > pos) extra += ' ';
+      extra += w[i];
+    }
     if (!spec.warn_extra) {
       r.error = fmt::format("unexpected extra argument(s) '{}'", extra);
       r.consumed = form.args.size();
@@ -199,7 +205,10 @@ std::string check_command(const Command& c) {
 DeckError::DeckError(std::vector<Diagnostic> errors)
     : std::runtime_error([&] {
         std::string s;
-        for (std::size_t i = 0; i < errors.size(); ++i) s += (i ? "\n" : "") + errors[i].message;
+        for (std::size_t i = 0; i < errors.size(); ++i) {
+          if (i) s += '\n';
+          s += errors[i].message;
+        }
         return s;
       }()),
       errors_(std::move(errors)) {}
@@ -228,7 +237,10 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
     if (m.index < 0) {
       if (m.ambiguous()) {
         std::string c;
-        for (int k : m.candidates) c += (c.empty() ? "" : " or ") + std::string(command_keywords()[k].name);
+        for (int k : m.candidates) {
+          if (!c.empty()) c += " or ";
+          c += command_keywords()[k].name;
+        }
         err(fmt::format("'{}' is ambiguous: it could be {}", line.words[0], c));
       } else {
         err(fmt::format("unknown command '{}'", line.words[0]));

@@ -47,7 +47,10 @@ void draw_page(cairo_t* cr, const PlotPage& p) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 12);
   std::string items;
-  for (const auto& i : p.items) items += (items.empty() ? "" : " ") + i;
+  for (const auto& i : p.items) {
+    if (!items.empty()) items += ' ';
+    items += i;
+  }
   cairo_move_to(cr, kMargin, kMargin);
   cairo_show_text(cr, p.heading.c_str());
   cairo_move_to(cr, kMargin, kMargin + 16);
