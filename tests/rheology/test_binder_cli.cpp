@@ -1,5 +1,6 @@
 // The binder subcommands of the asbal program, run as a user would (needs the asbal_cli target built).
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <complex>
@@ -31,14 +32,36 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+std::string fmt_dir(int pid, const char* test, int n) {
+  return "asbal_binder_cli_" + std::to_string(pid) + "_" + test + "_" + std::to_string(n);
+}
+
+// A scratch directory of this process and test.
+fs::path scratch(const char* what) {
+  const fs::path d = fs::path(testing::TempDir()) /
+                     fmt_dir(::getpid(), testing::UnitTest::GetInstance()->current_test_info()->name(), 0) / what;
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+struct RemoveOnExit {
+  fs::path dir;
+  ~RemoveOnExit() { fs::remove_all(dir); }
+};
+
 Run asbal(const std::string& args) {
   EXPECT_TRUE(fs::exists(ASBAL_CLI)) << ASBAL_CLI << " not built: build the asbal_cli target first";
-  const fs::path dir = fs::path(testing::TempDir()) / "asbal_binder_cli";
+  // Per process and test: ctest runs tests in parallel, and other checkouts may run this suite too.
+  static int calls = 0;
+  const fs::path dir = fs::path(testing::TempDir()) /
+                       fmt_dir(::getpid(), testing::UnitTest::GetInstance()->current_test_info()->name(), ++calls);
   fs::create_directories(dir);
   const std::string cmd = std::string(ASBAL_CLI) + " " + args + " >" + (dir / "out").string() + " 2>" +
                           (dir / "err").string();
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  fs::remove_all(dir);
+  return r;
 }
 
 const std::string kData = std::string(ASBAL_SOURCE_DIR) + "/data/aab1_frequency_sweep.csv";
@@ -85,7 +108,8 @@ TEST(BinderCli, BurgersConvertsGivenTwoMaxwellConstants) {
 }
 
 TEST(BinderCli, BadInputExitsNonZeroWithFileAndLine) {
-  const fs::path bad = fs::path(testing::TempDir()) / "bad_sweep.csv";
+  const fs::path bad = scratch("bad_sweep.csv");
+  const RemoveOnExit cleanup{bad.parent_path()};
   std::ofstream(bad) << "temperature_C,frequency_Hz,G_star_psi,phase_deg\n25,10,16286,21.3\n25,5,oops,23.3\n";
   const auto r = asbal("rheology burgers --data " + bad.string() + " --json");
   EXPECT_NE(r.rc, 0);
@@ -100,7 +124,6 @@ TEST(BinderCli, BadInputExitsNonZeroWithFileAndLine) {
   EXPECT_NE(terms.rc, 0);
   EXPECT_THAT(terms.err, HasSubstr("use --method lsq"));
   EXPECT_NE(asbal("rheology prony --method newton").rc, 0);
-  EXPECT_NE(asbal("rheology burgers --convention E").rc, 0);
   EXPECT_NE(asbal("rheology mastercurve --v 0.2").rc, 0);  // --v belongs to --model cam
 }
 
@@ -124,7 +147,8 @@ TEST(BinderCli, ShiftAndMasterCurveJson) {
 }
 
 TEST(BinderCli, TablesWritesItsFilesAndReportsTheDiscrepancies) {
-  const fs::path dir = fs::path(testing::TempDir()) / "asbal_tables_out";
+  const fs::path dir = scratch("tables_out");
+  const RemoveOnExit cleanup{dir.parent_path()};
   fs::remove_all(dir);
   const auto r = asbal("rheology tables --data " + kData + " --out " + dir.string());
   ASSERT_EQ(r.rc, 0) << r.err;

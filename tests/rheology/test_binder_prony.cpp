@@ -56,6 +56,10 @@ TEST(BinderProny, Exact2WithPacesPhaseDigitsGivesAppendixGToItsPrintedDigits) {
     for (std::size_t k = 0; k < 2; ++k) {
       EXPECT_NEAR(s.terms[k].strength_Pa / (g.strength_MPa[k] * 1e6), 1.0, 5e-4) << g.T_C << " " << k;
       EXPECT_NEAR(s.terms[k].time_s / g.time_s[k], 1.0, 5e-4) << g.T_C << " " << k;
+      // ... and Appendix G's derived E', E'' at 10 and 5 Hz (printed to 0.01 MPa) to 0.1 MPa.
+      const auto e = s.complex_modulus(pts[k].omega_rad_s) / 1e6;
+      EXPECT_NEAR(e.real(), g.storage_MPa[k], 0.1) << g.T_C << " " << k;
+      EXPECT_NEAR(e.imag(), g.loss_MPa[k], 0.1) << g.T_C << " " << k;
     }
   }
 }
