@@ -119,9 +119,9 @@ MasterCurveFit fit_master_curve(const SweepData& data, const ShiftLaw& law, doub
 
   nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
   opt.set_min_objective(
-      [](unsigned, const double* xx, double*, void* d) {
+      [](unsigned n, const double* xx, double*, void* d) {
         auto* pr = static_cast<FitProblem*>(d);
-        return pr->objective(std::vector<double>(xx, xx + pr->n_model() + (pr->free_shifts ? pr->law_shifts.size() - 1 : 0)));
+        return pr->objective(std::vector<double>(xx, xx + n));
       },
       &prob);
   opt.set_xtol_rel(1e-12);
