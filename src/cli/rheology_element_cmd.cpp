@@ -132,7 +132,9 @@ struct ScheduleOptions {
 void run_schedule(const ScheduleOptions& o) {
   const Chosen chosen = choose(o.choice, true);
   const rh::Schedule sch = o.schedule_file.empty() ? rh::dissertation_schedule() : rh::read_schedule(o.schedule_file);
-  const auto how = o.method == "stepping" ? rh::Evaluation::Stepping : rh::Evaluation::ClosedForm;
+  const auto how = o.method == "stepping"       ? rh::Evaluation::Stepping
+                   : o.method == "dissertation" ? rh::Evaluation::Dissertation
+                                                : rh::Evaluation::ClosedForm;
   const std::string prefix = o.out.empty() ? default_prefix(o.choice, "schedule") : o.out;
 
   plot::Figure fig;
@@ -249,8 +251,10 @@ void add_rheology_element_commands(CLI::App& rheology) {
         ->capture_default_str()->check(CLI::PositiveNumber);
     cmd->add_option("--sigma0", o->sigma0, "Initial stress, Pa, with the dashpots at rest")->capture_default_str();
     cmd->add_option("--method", o->method,
-                    "closed: the closed form of each stage; stepping: the stateful element advanced exactly per sample")
-        ->capture_default_str()->check(CLI::IsMember({"closed", "stepping"}));
+                    "closed: the closed form of each stage; stepping: the stateful element advanced exactly per "
+                    "sample (the same numbers); dissertation: the printed formula restarted at each stage from the "
+                    "stress alone (differs for Burgers: it forgets the Kelvin state)")
+        ->capture_default_str()->check(CLI::IsMember({"closed", "stepping", "dissertation"}));
     cmd->add_option("--out", o->out,
                     "Output prefix (folders are created); with --figure one CSV per set, PREFIX_SET.csv. "
                     "Default: figure_N or schedule_NAME");

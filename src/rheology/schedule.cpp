@@ -127,7 +127,11 @@ struct BurgersRun {
   BurgersState s;      // used by step
   double sigma_dot;    // σ̇ just after the last begin()/closed(), used by closed
   double stress(double /*rate*/) const { return s.stress; }
-  void begin(double old_rate, double rate) { sigma_dot += b.E1 * (rate - old_rate); }  // the Maxwell spring
+  bool dissertation = false;
+  void begin(double old_rate, double rate) {
+    if (dissertation) sigma_dot = b.E1 * rate;
+    else sigma_dot += b.E1 * (rate - old_rate);  // the Maxwell spring takes the rate change
+  }
   BurgersRun closed(double tau, double rate) const {
     BurgersRun r = *this;
     r.s.stress = b.stress_at(tau, s.stress, rate, sigma_dot);
@@ -156,7 +160,7 @@ std::vector<Sample> run(Run state, const Schedule& sch, double dt, Evaluation ho
       if (t <= st.t_start + 1e-9 * dt) continue;  // the grid point is the boundary itself
       const bool last = t >= st.t_end - 1e-9 * dt;
       if (last) t = st.t_end;
-      if (how == Evaluation::ClosedForm) {
+      if (how != Evaluation::Stepping) {
         state = start.closed(t - st.t_start, st.rate);
       } else {
         state.step(st.rate, t - t_prev);
@@ -181,7 +185,7 @@ std::vector<Sample> respond(const Element& element, const Schedule& schedule, do
   if (const auto* k = std::get_if<Kelvin>(&element)) return run(KelvinRun{*k, sigma0 / k->E}, schedule, dt, how);
   const auto& b = std::get<Burgers>(element);
   const BurgersState s{sigma0, sigma0 / b.E2};
-  return run(BurgersRun{b, s, stress_rate(b, s, 0)}, schedule, dt, how);
+  return run(BurgersRun{b, s, stress_rate(b, s, 0), how == Evaluation::Dissertation}, schedule, dt, how);
 }
 
 }  // namespace asbal::rheology

@@ -45,6 +45,10 @@ struct Sample {
 enum class Evaluation {
   ClosedForm,  // the closed form of each stage from the state at its start
   Stepping,    // the stateful element advanced sample to sample (exact per step)
+  // model.md §2.1 chained stage by stage from σ(0) alone, σ̇(0+) = E1 ε̇0 (the dissertation's
+  // derivation drops dσ(0)/dt): for Burgers this forgets the Kelvin part's state at every rate
+  // change, so it is not the element's response; Maxwell and Kelvin are unaffected.
+  Dissertation,
 };
 
 // The response from t_begin to t_end, sampled every dt on the grid t_begin + k dt plus the stage

@@ -197,3 +197,33 @@ TEST(Schedule, BadFilesNameFileAndLine) {
   EXPECT_THAT(error(""), HasSubstr("s.csv: empty schedule"));
   EXPECT_THROW(r::read_schedule("/nonexistent/schedule.csv"), std::runtime_error);
 }
+
+TEST(Schedule, DissertationChainingRestartsEachStageFromStressAlone) {
+  // Independent chaining of model.md §2.1 (σ̇(0+) = E1 ε̇0 at every stage): equal to 1e-9 of the
+  // peak; it differs from the element's true response by more than 1 % of the peak for Burgers (1)
+  // (about 10 %, the Kelvin state it forgets), and not at all for Maxwell (1e-9).
+  const auto sch = r::dissertation_schedule();
+  const auto& b = std::get<r::Burgers>(r::element_set("burgers1").element);
+  const auto d = r::respond(b, sch, 0.5, r::Evaluation::Dissertation);
+  const auto exact = r::respond(b, sch, 0.5);
+  double s0 = 0, worst_chain = 0, worst_exact = 0;
+  std::size_t i = 1;  // row 0: at rest
+  for (const auto& st : sch.stages) {
+    for (; i < d.size(); ++i) {
+      if (d[i].rate != st.rate) continue;  // the previous stage's boundary row
+      const double v = b.stress_at(d[i].t - st.t_start, s0, st.rate);
+      worst_chain = std::max(worst_chain, std::abs(v - d[i].stress));
+      worst_exact = std::max(worst_exact, std::abs(exact[i].stress - d[i].stress));
+      if (d[i].t == st.t_end) {
+        s0 = v;
+        ++i;
+        break;
+      }
+    }
+  }
+  EXPECT_LE(worst_chain, 1e-9 * peak(exact));
+  EXPECT_GT(worst_exact, 0.01 * peak(exact));
+  const auto m = r::element_set("maxwell1").element;
+  const auto md = r::respond(m, sch, 0.5, r::Evaluation::Dissertation), me = r::respond(m, sch, 0.5);
+  for (std::size_t k = 0; k < md.size(); ++k) EXPECT_NEAR(md[k].stress, me[k].stress, 1e-9 * peak(me));
+}
