@@ -40,17 +40,21 @@ void BinGrid::fill(const std::vector<Vec3>& pos) {
   for (std::size_t i = 0; i < pos.size(); ++i) items[next[bin[i]]++] = static_cast<int>(i);
 }
 
-void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
-                        BinGrid& grid, PairList& out) {
-  const int np = p.size();
-  out.a.clear();
-  out.b.clear();
-  if (np < 2) return;
+double contact_range(const Particles& p, const LminTable& lmin) {
   double rmax = 0, lmax = 0;
   for (double r : p.radius) rmax = std::max(rmax, r);
   for (const auto& row : lmin)
     for (double l : row) lmax = std::max(lmax, l);
-  const double range = (2 * rmax + lmax) * (1 + 4 * kGapTolerance);
+  return (2 * rmax + lmax) * (1 + 4 * kGapTolerance);
+}
+
+void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
+                        BinGrid& grid, PairList& out, double skin) {
+  const int np = p.size();
+  out.a.clear();
+  out.b.clear();
+  if (np < 2) return;
+  const double range = contact_range(p, lmin) + skin;
   for (int k = 0; k < 3; ++k)
     if (!(g.L[k] > 2 * range))
       throw std::runtime_error(fmt::format(
@@ -82,6 +86,10 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
           const Vec3 d = g.min_image(p.pos[b] - xa);
           const double l = lmin[sa][p.surf_type[b] - 1];
           const double reach = ra + p.radius[b] + l + kGapTolerance * (ra + p.radius[b]);
+          if (skin > 0) {
+            if (d.squaredNorm() <= (reach + skin) * (reach + skin)) found.push_back(b);
+            continue;
+          }
           if (d.squaredNorm() > reach * reach * (1 + 1e-12)) continue;
           if (within_contact_range(d.norm(), ra, p.radius[b], l)) found.push_back(b);
         }

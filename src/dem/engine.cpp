@@ -174,10 +174,12 @@ void Engine::cycle(long n, const ServoTargets& targets, const Progress& progress
   if (n <= 0) return;
   Impl& m = *impl_;
   EngineState& s = m.s;
+  bool changed = s.p.size() != m.listed_particles;
   for (int i = 0; i < s.p.size(); ++i) {  // radii and densities may have changed since placement
     const SizeType& t = s.set.sizes[s.p.size_type[i] - 1];
     if (!(t.density > 0))
       throw std::runtime_error(fmt::format("CYCLE: size type {} (particle {}) has no DENSITY", s.p.size_type[i], i + 1));
+    changed = changed || s.p.radius[i] != t.radius;
     s.p.radius[i] = t.radius;
     s.p.mass[i] = t.density * (4.0 / 3.0) * M_PI * t.radius * t.radius * t.radius;
     s.p.inertia[i] = 0.4 * s.p.mass[i] * t.radius * t.radius;
@@ -185,7 +187,10 @@ void Engine::cycle(long n, const ServoTargets& targets, const Progress& progress
   const double dt = m.dt();
   if (!(dt > 0))
     throw std::runtime_error("CYCLE: the time step is undefined: give NORMAL stiffness, RADIUS and DENSITY first");
+  const LminTable lmin_before = m.lmin;
   m.prepare();
+  if (changed || m.lmin != lmin_before) m.neighbours_valid = false;
+  m.listed_particles = s.p.size();
   for (long i = 0; i < n; ++i) {
     m.step(dt, targets);
     if (progress && every > 0 && s.cycle % every == 0) progress(measure());
@@ -242,10 +247,10 @@ double Engine::probe(ProbeComponent c, double inc, long cycles) {
       default: break;
     }
   } catch (...) {
-    impl_->s = saved;
+    restore(saved);
     throw;
   }
-  impl_->s = saved;
+  restore(saved);
   return modulus;
 }
 
@@ -285,6 +290,7 @@ EngineState Engine::capture() const { return impl_->s; }
 void Engine::restore(const EngineState& st) {
   if (st.set.law_name != impl_->law->name()) impl_->law = make_contact_law(st.set.law_name);
   impl_->s = st;
+  impl_->neighbours_valid = false;
 }
 
 }  // namespace asbal::dem

@@ -22,6 +22,18 @@ struct Engine::Impl {
   PairList pairs;
   Contacts next;  // scratch for the contact merge
 
+  // Verlet list: every pair within contact range + skin at the last build. Valid while twice the
+  // summed largest step of any particle plus the cell strain times the range stays below the skin;
+  // the contact set drawn from it is exactly the one a full search gives, so rebuilding never
+  // changes results.
+  PairList neighbours;
+  bool neighbours_valid = false;
+  double skin = 0, list_range = 0;
+  double moved_bound = 0;   // Σ over cycles of max |Δx| (fluctuating part) since the build
+  double strain_bound = 0;  // Σ over cycles of max |ė| Δt since the build
+  long rebuilds = 0;
+  int listed_particles = -1;
+
   CellGeom geom() const { return {s.cell, s.shear_step}; }
   static int pair_index(int sa, int sb, int za, int zb) {  // types 1..5
     return (((sa - 1) * kTypes + (sb - 1)) * kTypes + (za - 1)) * kTypes + (zb - 1);
@@ -31,6 +43,7 @@ struct Engine::Impl {
   double dt() const;                 // time_step.cpp
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
   void update_contacts();            // forces.cpp: detection and merge (states kept)
+  void build_neighbours();           // forces.cpp
   void compute_forces(double dt);    // forces.cpp: law, damping, sums to particles, stress
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards
   void servo(const ServoTargets& t); // servo.cpp

@@ -31,8 +31,51 @@ void resize_contacts(Contacts& c, std::size_t n) {
 
 }  // namespace
 
+void Engine::Impl::build_neighbours() {
+  const CellGeom g = geom();
+  const double range = contact_range(s.p, lmin);
+  double rmax = 0;
+  for (double r : s.p.radius) rmax = std::max(rmax, r);
+  // skin: a fifth of the largest radius, less if the cell is small (the range + skin must stay below L/2)
+  skin = std::min(0.2 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
+  if (!(skin > 0)) skin = 0;
+  find_contact_pairs(s.p, lmin, g, threads, grid, neighbours, skin);
+  list_range = range + skin;
+  neighbours_valid = true;
+  moved_bound = 0;
+  strain_bound = 0;
+  ++rebuilds;
+}
+
 void Engine::Impl::update_contacts() {
-  find_contact_pairs(s.p, lmin, geom(), threads, grid, pairs);
+  if (!neighbours_valid || 2 * moved_bound + strain_bound * list_range >= skin) build_neighbours();
+  const CellGeom g = geom();
+  const Particles& p = s.p;
+  const int nn = static_cast<int>(neighbours.size());
+  const int nt = std::max(1, threads);
+  std::vector<PairList> part(nt);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int T = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long>(nn) * t / T);
+    const int hi = static_cast<int>(static_cast<long>(nn) * (t + 1) / T);
+    PairList& mine = part[t];
+    for (int k = lo; k < hi; ++k) {
+      const int a = neighbours.a[k], b = neighbours.b[k];
+      const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
+      if (within_contact_range(d.norm(), p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1])) {
+        mine.a.push_back(a);
+        mine.b.push_back(b);
+      }
+    }
+  }
+  pairs.a.clear();
+  pairs.b.clear();
+  for (const PairList& q : part) {
+    pairs.a.insert(pairs.a.end(), q.a.begin(), q.a.end());
+    pairs.b.insert(pairs.b.end(), q.b.begin(), q.b.end());
+  }
   const Contacts& old = s.c;
   resize_contacts(next, pairs.size());
   std::size_t j = 0;

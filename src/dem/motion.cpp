@@ -18,8 +18,10 @@ void Engine::Impl::move(double dt) {
   const double lo = 1.0 - 0.5 * alpha * dt, hi = 1.0 / (1.0 + 0.5 * alpha * dt);
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
+  double step_max = 0;
 
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move)
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move) \
+    reduction(max : step_max)
   for (int i = 0; i < np; ++i) {
     const Vec3 f = p.force[i] + p.mass[i] * st.gravity;
     const std::uint8_t fx = p.fixed[i];
@@ -36,7 +38,9 @@ void Engine::Impl::move(double dt) {
     }
     const Vec3 du = v * dt, dr = w * dt;
     if (!std::isfinite(du.squaredNorm() + dr.squaredNorm())) bad_nan = std::min(bad_nan, i);
-    if (du.norm() > p.radius[i]) bad_move = std::min(bad_move, i);
+    const double len = du.norm();
+    step_max = std::max(step_max, len);
+    if (len > p.radius[i]) bad_move = std::min(bad_move, i);
     p.pos[i] += du + affine_velocity(rate, p.pos[i]) * dt;
     p.disp_since_save[i] += du;
     p.rot_since_save[i] += dr;
@@ -53,6 +57,8 @@ void Engine::Impl::move(double dt) {
     throw NumericalError(what, s.cycle + 1, i, -1);
   }
 
+  moved_bound += step_max;
+  strain_bound += std::max({std::abs(rate[0]), std::abs(rate[1]), std::abs(rate[2])}) * dt + 2 * std::abs(rate[3]) * dt;
   const double ly_old = s.cell.y();
   for (int k = 0; k < 3; ++k) s.cell[k] *= 1.0 + rate[k] * dt;
   s.shear_step = s.shear_step * (1.0 + rate[0] * dt) + 2.0 * rate[3] * ly_old * dt;
