@@ -51,6 +51,17 @@ class BondedLaw : public ContactLaw {
   }
 };
 
+// Contacts that carry nothing (kinematics of the cell alone).
+class ZeroLaw : public ContactLaw {
+ public:
+  std::string name() const override { return "test-zero"; }
+  ContactResult update(const ContactGeometry&, const PairConstants&, double, ContactState&) const override {
+    ContactResult r;
+    r.type = ContactType::TypeII;
+    return r;
+  }
+};
+
 class NanLaw : public ContactLaw {
  public:
   std::string name() const override { return "test-nan"; }
