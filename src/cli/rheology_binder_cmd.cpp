@@ -266,7 +266,7 @@ void add_shift(CLI::App& rheology) {
 
 // ---------------------------------------------------------------------------------------------
 struct FitOpts {
-  std::string data = kDefaultSweep, method = "exact2", convention = "strength";
+  std::string data = kDefaultSweep, method = "exact2", convention = "strength", master;
   double T = 25.0;
   int terms = 2;
   bool json = false;
@@ -283,7 +283,18 @@ struct IsothermFit {
 IsothermFit fit_isotherm(const FitOpts& o, int terms) {
   IsothermFit r;
   const auto data = load_sweep(o.data, o.data_opt->count() > 0, r.note);
-  r.pts = data.at(o.T).extensional();
+  if (o.master.empty()) {
+    r.pts = data.at(o.T).extensional();
+  } else {
+    const auto kind = o.master == "cam" ? rh::MasterCurveKind::cam : rh::MasterCurveKind::christensen_anderson;
+    const auto law = rh::aab1::shift_law();
+    const auto mc = rh::fit_master_curve(data, law, rh::aab1::reference_C, kind);
+    std::vector<double> freqs;
+    for (const auto& p : data.isotherms.front().points) freqs.push_back(p.frequency_Hz);
+    r.pts = rh::sample_extensional(mc.curve, law, rh::aab1::reference_C, o.T, freqs);
+    r.note = fmt::format("the {} master curve fitted to {} (rms {:.3f} decades, {:.1f} deg), shifted to {:g} C",
+                         to_string(kind), r.note, mc.rms_log10_G, mc.rms_phase_deg, o.T);
+  }
   if (o.method == "exact2") {
     if (terms != 2)
       throw std::invalid_argument(fmt::format(
@@ -343,8 +354,9 @@ void run_burgers(const FitOpts& o) {
   std::string source;
   double rms = std::nan("");
   if (o.two_opt->count()) {
-    if (o.method_opt->count() || o.data_opt->count() || o.T_opt->count())
-      throw std::invalid_argument("--two-maxwell converts given constants; it takes no --data, --temperature or --method");
+    if (o.method_opt->count() || o.data_opt->count() || o.T_opt->count() || !o.master.empty())
+      throw std::invalid_argument(
+          "--two-maxwell converts given constants; it takes no --data, --temperature, --method or --master-curve");
     m = {o.two_maxwell[0], o.two_maxwell[1], o.two_maxwell[2], o.two_maxwell[3]};
     source = "--two-maxwell";
   } else {
@@ -389,6 +401,11 @@ void add_fit_options(CLI::App* sub, FitOpts& o) {
   sub->add_option("--convention", o.convention, kConventionHelp)
       ->check(CLI::IsMember({"strength", "pace"}))
       ->capture_default_str();
+  sub->add_option("--master-curve", o.master,
+                  "ca|cam: instead of the measured isotherm at --temperature, fit this master-curve model to every "
+                  "isotherm of --data (shifted to 25 C) and fit the Prony series to the curve shifted to "
+                  "--temperature, at the data's frequencies (for temperatures without measurements)")
+      ->check(CLI::IsMember({"ca", "cam"}));
   sub->add_flag("--json", o.json, "print a JSON object instead of the text report");
 }
 

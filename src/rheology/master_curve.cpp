@@ -149,4 +149,16 @@ MasterCurveFit fit_master_curve(const SweepData& data, const ShiftLaw& law, doub
   return fit;
 }
 
+std::vector<ModulusPoint> sample_extensional(const MasterCurve& c, const ShiftLaw& law, double Tref_C, double T_C,
+                                             const std::vector<double>& frequencies_Hz) {
+  const double a = std::pow(10.0, law.log_shift(T_C, Tref_C));
+  std::vector<ModulusPoint> out;
+  for (const double f : frequencies_Hz) {
+    const double w = 2.0 * std::numbers::pi * f;
+    const double E = 3.0 * c.G_star(w * a), d = c.phase_deg(w * a) * std::numbers::pi / 180.0;
+    out.push_back({w, E * std::cos(d), E * std::sin(d)});
+  }
+  return out;
+}
+
 }  // namespace asbal::rheology

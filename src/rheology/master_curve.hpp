@@ -57,4 +57,10 @@ MasterCurveMisfit misfit(const MasterCurve& c, const std::vector<MasterPoint>& p
 MasterCurveFit fit_master_curve(const SweepData& data, const ShiftLaw& law, double Tref_C, MasterCurveKind kind,
                                 bool free_shifts = false);
 
+// A frequency sweep read off a master curve: extensional E' and E'' (E* = 3 G*) at the frequencies
+// (Hz) measured at temperature T, the curve holding at Tref. For temperatures without a measured
+// isotherm (model.md §10: shift the master curve to T, then fit the 2PM).
+std::vector<ModulusPoint> sample_extensional(const MasterCurve& c, const ShiftLaw& law, double Tref_C, double T_C,
+                                             const std::vector<double>& frequencies_Hz);
+
 }  // namespace asbal::rheology

@@ -96,6 +96,17 @@ TEST(BinderCli, BurgersJsonReproducesTheMeasuredModuli) {
   EXPECT_NEAR(jp.at("eta2").get<double>() / (2.0 * eta2), 1.0, 1e-12);
 }
 
+TEST(BinderCli, BurgersAtAnUnmeasuredTemperatureFromTheMasterCurve) {
+  // 20 °C has no isotherm: the CA curve fitted to all four, shifted to 20 °C. Its E1 must fall
+  // between the measured isotherms' (strength convention, exact2): 4.36e8 at 25 °C, 7.68e8 at 15 °C.
+  const auto r = asbal("rheology burgers --data " + kData + " --temperature 20 --master-curve ca --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j.at("E1").get<double>(), 4.36e8);
+  EXPECT_LT(j.at("E1").get<double>(), 7.68e8);
+  EXPECT_THAT(j.at("source").get<std::string>(), HasSubstr("master curve"));
+}
+
 TEST(BinderCli, BurgersConvertsGivenTwoMaxwellConstants) {
   // Appendix G's 25 °C E, V → reference-results.md's 8.72e8, 1.27e8, 1.04e9, 2.90e7 (0.5 %).
   const auto r = asbal("rheology burgers --two-maxwell 428.2e6 120.6e6 443.7e6 6.42e6 --json");

@@ -104,5 +104,17 @@ TEST(BinderMasterCurve, PrintedAab1ParametersDoNotReproduceTheData) {
   EXPECT_LT(fit.rms_log10_G, printed.rms_log10_G / 4.0);
 }
 
+TEST(BinderMasterCurve, SampledSweepIsTheShiftedCurveTimesThree) {
+  const auto law = aab1::shift_law();
+  const auto c = MasterCurve::christensen_anderson(5.56e8, 0.283, 1.59);
+  const auto pts = sample_extensional(c, law, 25.0, 35.0, {10.0, 5.0});
+  // At 35 °C a 10 Hz load acts at 10·10^(−0.9807) Hz on the 25 °C curve; E* = 3 G* (1e-12 relative).
+  const double wr = 2.0 * std::numbers::pi * 10.0 * std::pow(10.0, law.log_shift(35.0, 25.0));
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_NEAR(pts[0].omega_rad_s, 2.0 * std::numbers::pi * 10.0, 1e-12);
+  EXPECT_NEAR(std::hypot(pts[0].storage_Pa, pts[0].loss_Pa) / (3.0 * c.G_star(wr)), 1.0, 1e-12);
+  EXPECT_NEAR(std::atan2(pts[0].loss_Pa, pts[0].storage_Pa) * 180.0 / std::numbers::pi, c.phase_deg(wr), 1e-10);
+}
+
 }  // namespace
 }  // namespace asbal::rheology
