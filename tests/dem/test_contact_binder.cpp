@@ -158,7 +158,7 @@ TEST(ContactBinder, Asbal1995IncrementAndNoRelaxation) {
       re = asbal_update(geometry(n, 0.1, 1, 1), ce, dt, se);
     }
     EXPECT_EQ(force(r), held);                 // no relaxation at all
-    EXPECT_LT(force(re), 0.5 * held);          // the exact element relaxes (E(50 s)/E(0) ≈ 1e-2 here)
+    EXPECT_LT(force(re), 0.1 * held);          // the exact element relaxes (to ≈ 0.029 of it here)
     EXPECT_GT(force(re), 0);
     for (int k = 0; k < 2; ++k) r = asbal_update(geometry(n, 0.1, 1, 1, push), c, dt, s);
     EXPECT_NEAR(force(r), 3 * inc, 3e-12 * inc);  // increments add, whatever the history

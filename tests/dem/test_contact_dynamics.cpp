@@ -69,8 +69,9 @@ TEST(ContactDynamics, TwoSphereCollisionDurationAndRestitution) {
       const double ma = 1.0, kn = 1e4;
       const Collision col = collide(ma, mb, kn, lmin, 2000);
       const double T = std::numbers::pi * std::sqrt(ma * mb / (ma + mb) / kn);
-      EXPECT_NEAR(col.duration, T, 1e-3 * T) << "mb " << mb << " lmin " << lmin;  // tolerance of the brief; O(dt²) here
-      EXPECT_NEAR(col.restitution, 1.0, 1e-3);
+      // The brief asks 1e-3; central differences at T/2000 are O((ω dt)²) ≈ 1e-7 off, so 1e-5 is safe.
+      EXPECT_NEAR(col.duration, T, 1e-5 * T) << "mb " << mb << " lmin " << lmin;
+      EXPECT_NEAR(col.restitution, 1.0, 1e-5);
         EXPECT_LT(col.max_spin, 1e-9);  // head-on: shear and moments only from round-off (peak Fn ≈ 7)
     }
   }
