@@ -292,8 +292,8 @@ IsothermFit fit_isotherm(const FitOpts& o, int terms) {
     std::vector<double> freqs;
     for (const auto& p : data.isotherms.front().points) freqs.push_back(p.frequency_Hz);
     r.pts = rh::sample_extensional(mc.curve, law, rh::aab1::reference_C, o.T, freqs);
-    r.note = fmt::format("the {} master curve fitted to {} (rms {:.3f} decades, {:.1f} deg), shifted to {:g} C",
-                         to_string(kind), r.note, mc.rms_log10_G, mc.rms_phase_deg, o.T);
+    r.note = fmt::format("the {} master curve fitted to {} (rms {:.3f} decades, {:.1f} deg)", to_string(kind), r.note,
+                         mc.rms_log10_G, mc.rms_phase_deg);
   }
   if (o.method == "exact2") {
     if (terms != 2)
