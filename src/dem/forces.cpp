@@ -29,6 +29,19 @@ void resize_contacts(Contacts& c, std::size_t n) {
   c.sliding.resize(n);
 }
 
+// Rayleigh β = 2·frac/(2π·freq), capped where explicit central differences lose stability. A mode of
+// frequency ω with stiffness-proportional damping is stable while x²(1 + 2β/Δt) ≤ 1, x = Δt·ω/2.
+// The time-step rule Δt = f·2·sqrt(m_min/k_max) with ω_max = sqrt(12·k_max/m_min) (twelve springs
+// on the lightest particle) gives x = sqrt(12)·f; β is held to half that limit. The dissertation's
+// decks ask for β = 0.64 s ≈ 44 Δt, which diverges within a thousand cycles; the cap is 0.117 s there.
+double stiffness_damping_beta(const Settings& st, double dt) {
+  if (!st.damp_stiff || st.damp_freq <= 0) return 0.0;
+  const double beta = 2.0 * st.damp_frac / (2.0 * M_PI * st.damp_freq);
+  const double x2 = 12.0 * st.fraction * st.fraction;
+  const double cap = x2 < 1.0 ? 0.5 * dt * (1.0 / x2 - 1.0) / 2.0 : 0.0;
+  return std::min(beta, cap);
+}
+
 }  // namespace
 
 void Engine::Impl::build_neighbours() {
@@ -98,7 +111,7 @@ void Engine::Impl::compute_forces(double dt) {
   const int nc = c.size();
   const double* rate = s.applied_rate.data();
   const Settings& st = s.set;
-  const double beta = (st.damp_stiff && st.damp_freq > 0) ? 2.0 * st.damp_frac / (2.0 * M_PI * st.damp_freq) : 0.0;
+  const double beta = stiffness_damping_beta(st, dt);
   const bool direct = st.law_name == "asbal" && law->name() == "asbal";
   const ContactLaw& lw = *law;
   int bad_overlap = INT_MAX, bad_nan = INT_MAX;
@@ -158,16 +171,21 @@ void Engine::Impl::compute_forces(double dt) {
   const int np = p.size();
   std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
   std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
-  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  double sum[3][3] = {};
   for (int k = 0; k < nc; ++k) {  // fixed order: the sums do not depend on the threads
     const int a = c.a[k], b = c.b[k];
-    p.force[a] -= c.force_on_b[k];
-    p.force[b] += c.force_on_b[k];
+    const Vec3& f = c.force_on_b[k];
+    p.force[a] -= f;
+    p.force[b] += f;
     p.torque[a] += c.torque_a[k];
     p.torque[b] += c.torque_b[k];
-    sum += c.force_on_b[k] * ((p.radius[a] + p.radius[b]) * c.normal[k]).transpose();
+    const Vec3 arm = (p.radius[a] + p.radius[b]) * c.normal[k];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) sum[i][j] += f[i] * arm[j];
   }
-  s.stress = -sum / g.volume();
+  const double vol = g.volume();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s.stress(i, j) = -sum[i][j] / vol;
   (void)np;
 }
 

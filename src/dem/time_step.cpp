@@ -16,6 +16,9 @@ void Engine::Impl::prepare() {
   const Settings& st = s.set;
   constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
   const double step = dt();
+  std::array<bool, kTypes> surf_used{}, size_used{};  // only the combinations present are prepared
+  for (auto t : s.p.surf_type) surf_used[t - 1] = true;
+  for (auto t : s.p.size_type) size_used[t - 1] = true;
   for (int sa = 1; sa <= kTypes; ++sa)
     for (int sb = 1; sb <= kTypes; ++sb) {
       const SurfacePair& sp = st.pairs[sa - 1][sb - 1];
@@ -47,7 +50,8 @@ void Engine::Impl::prepare() {
             const SizeType& b = B.hertz ? B : A;
             c.hertz = {true, a.shear_modulus, a.poisson, b.shear_modulus, b.poisson};
           }
-          if (step > 0) dem::prepare(c, step);
+          if (step > 0 && surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])
+            dem::prepare(c, step);
         }
     }
 }
