@@ -10,6 +10,7 @@ function(asbal_test_suite name)
   target_link_libraries(asbal_tests_${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
   target_compile_definitions(asbal_tests_${name} PRIVATE
     ASBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASBAL_CLI="$<TARGET_FILE:asbal_cli>")
+  add_dependencies(asbal_tests_${name} asbal_cli)  # CLI tests run the program
   gtest_discover_tests(asbal_tests_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
