@@ -3,6 +3,7 @@
 #   plot      (cairo line plots: PNG, SVG, PostScript)
 #   dem       (the discrete-element engine; uses rheology for the Burgers element)
 #   deck      (the ASBAL input-deck interpreter and the run outputs)
+#   validation (the dissertation's numerical experiments re-run and reported)
 # Each component's tests link only what that component needs.
 function(asbal_component name)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -19,9 +20,10 @@ asbal_component(rheology NLopt::nlopt nlohmann_json::nlohmann_json)
 asbal_component(plot PkgConfig::CAIRO)
 asbal_component(dem asbal_rheology OpenMP::OpenMP_CXX)
 asbal_component(deck asbal_dem asbal_plot nlohmann_json::nlohmann_json)
+asbal_component(validation asbal_deck asbal_rheology asbal_plot)
 
 add_library(asbal STATIC)
-target_link_libraries(asbal PUBLIC asbal_rheology asbal_plot asbal_dem asbal_deck)
+target_link_libraries(asbal PUBLIC asbal_rheology asbal_plot asbal_dem asbal_deck asbal_validation)
 
 file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(asbal_cli ${_cli})

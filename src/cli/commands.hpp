@@ -11,5 +11,6 @@ void add_rheology_binder_commands(CLI::App& rheology);   // mastercurve, shift, 
 void add_run_command(CLI::App& app);                     // run DECK
 void add_post_command(CLI::App& app);                    // post NAME.csv
 void add_bench_command(CLI::App& app);                   // bench
+void add_validate_command(CLI::App& app);                // validate
 
 }  // namespace asbal::cli
