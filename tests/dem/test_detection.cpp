@@ -2,6 +2,7 @@
 // cell list against an independent all-pairs search over all 27 images.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -103,10 +104,12 @@ TEST(Detection, CellListEqualsAllPairsOn100DenseConfigurations) {
   testing::TestRng rng{12345};
   long total = 0;
   for (int trial = 0; trial < 100; ++trial) {
-    const Vec3 L(8 + 8 * rng(), 8 + 8 * rng(), 8 + 8 * rng());
+    // sanitizer builds: a third of the particles in a third of the volume (same density)
+    const double shrink = testing::kSanitized ? std::cbrt(1.0 / 3.0) : 1.0;
+    const Vec3 L = shrink * Vec3(8 + 8 * rng(), 8 + 8 * rng(), 8 + 8 * rng());
     const CellGeom g{L, (rng() - 0.5) * 3 * L.x()};
     Particles p;
-    const int n = 150 + static_cast<int>(100 * rng());
+    const int n = static_cast<int>((150 + 100 * rng()) * shrink * shrink * shrink);
     for (int i = 0; i < n; ++i) {
       const double r = rng() < 0.3 ? 1.0 : 0.6;
       Vec3 x(rng() * L.x(), rng() * L.y(), rng() * L.z());
@@ -124,7 +127,7 @@ TEST(Detection, CellListEqualsAllPairsOn100DenseConfigurations) {
       ASSERT_TRUE(std::make_pair(pairs.a[i - 1], pairs.b[i - 1]) < std::make_pair(pairs.a[i], pairs.b[i]));
     total += static_cast<long>(expected.size());
   }
-  EXPECT_GT(total, 100 * 150);  // dense: more than one contact per particle on average
+  EXPECT_GT(total, testing::kSanitized ? 100 * 50 : 100 * 150);  // dense: over one contact per particle
 }
 
 TEST(Detection, CellTooSmallIsAnError) {

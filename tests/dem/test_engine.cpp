@@ -11,11 +11,7 @@
 namespace asbal::dem {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using testing::kSanitized;
 
 // Example 1 of the dissertation (examples/example1_150.dat), up to its first GRID.
 Engine example1(bool particles) {
@@ -101,9 +97,11 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   // 1000 spheres placed without overlap, then grown by 10 %: the overlaps' elastic energy turns into
   // motion. Undamped, frictionless, linear springs: the leapfrog invariant
   // E_n = Σ ½ m v(n−½)·v(n+½) + Σ ½ kn δ(x_n)² stays constant up to contact onsets; 1e-3 relative.
-  // 10,000 cycles (2,000 under sanitizers, to stay within seconds); FRACTION 0.02.
-  const int n = 1000;
-  Engine e(30, 30, 30, 0, n, 7);
+  // 10,000 cycles; FRACTION 0.02. Under sanitizers 200 spheres and 300 cycles (about 3 periods of a
+  // contact oscillation), to stay within seconds.
+  const int n = kSanitized ? 200 : 1000;
+  const double edge = 30 * std::cbrt(n / 1000.0);
+  Engine e(edge, edge, edge, 0, n, 7);
   e.set_radius(1, 1.0);
   e.generate(n, 1, 1);
   e.set_radius(1, 1.1);
@@ -111,7 +109,7 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   e.set_normal(1, 1, 100.0, {});
   e.set_fraction(0.02);  // the error scales as Δt²: 3.5e-3 at the decks' 0.05, 5.2e-4 at 0.02, 9e-5 at 0.01
   e.set_contact_law(std::make_shared<testing::ElasticLaw>());
-  const long cycles = kSanitized ? 2000 : 10000;
+  const long cycles = kSanitized ? 300 : 10000;
   const double kn = 100.0;
   std::vector<Vec3> v_prev(n, Vec3::Zero());
   double e0 = 0, worst = 0, ke_max = 0;
@@ -134,19 +132,23 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
 }
 
 // A small compacted-and-tested run with the real "asbal" law (binder, friction, servo).
+// Under sanitizers the run lengths below are divided by kShorter.
+constexpr long kShorter = kSanitized ? 10 : 1;
+
 void run_sample(Engine& e, long cycles) {
-  for (long c = 0; c < cycles; c += 100) {
-    if (c < 300) {
+  const long chunk = 100 / kShorter, compaction = 300 / kShorter;
+  for (long c = 0; c < cycles; c += chunk) {
+    if (c < compaction) {
       e.set_grid(-2e-2, -2e-2, -2e-2, 0, 0, 0);
-      e.cycle(100);
+      e.cycle(chunk);
     } else {
-      if (c == 300) {
+      if (c == compaction) {
         e.set_gain(5e-8, 3e-3);
         e.set_grid(0, 0, -1e-3, 0, 0, 0);
       }
       ServoTargets t;
       t.s0 = -2e4;
-      e.cycle(100, t);
+      e.cycle(chunk, t);
     }
   }
 }
@@ -170,8 +172,8 @@ Engine small_sample(std::uint64_t seed) {
 
 TEST(EngineDeterminism, SameSeedSameStateAfter1000Cycles) {
   Engine a = small_sample(42), b = small_sample(42), c = small_sample(43);
-  run_sample(a, 1000);
-  run_sample(b, 1000);
+  run_sample(a, 1000 / kShorter);
+  run_sample(b, 1000 / kShorter);
   c.cycle(1);
   EXPECT_GT(a.measure().n_force, 0);  // the sample is in contact: the test exercises the law
   EXPECT_TRUE(a.serialize() == b.serialize());  // bitwise
@@ -180,27 +182,27 @@ TEST(EngineDeterminism, SameSeedSameStateAfter1000Cycles) {
 
 TEST(EngineDeterminism, CaptureRestoreAndSerializationContinueBitwise) {
   Engine a = small_sample(5);
-  run_sample(a, 500);
+  run_sample(a, 500 / kShorter);
   const EngineState mid = a.capture();
   const std::vector<std::uint8_t> bytes = a.serialize();
   ServoTargets t;
   t.s0 = -2e4;
-  a.cycle(500, t);
+  a.cycle(500 / kShorter, t);
   const auto end = a.serialize();
   a.restore(mid);
-  a.cycle(500, t);
+  a.cycle(500 / kShorter, t);
   EXPECT_TRUE(a.serialize() == end);
   Engine fresh(1, 1, 1, 0, 0, 0);
   fresh.deserialize(bytes);
-  fresh.cycle(500, t);
+  fresh.cycle(500 / kShorter, t);
   EXPECT_TRUE(fresh.serialize() == end);
 }
 
 TEST(EngineDeterminism, OneAndTwoThreadsBitwiseIdentical) {
   Engine a = small_sample(9), b = small_sample(9);
   b.set_threads(2);
-  run_sample(a, 600);
-  run_sample(b, 600);
+  run_sample(a, 600 / kShorter);
+  run_sample(b, 600 / kShorter);
   EXPECT_TRUE(a.serialize() == b.serialize());
 }
 

@@ -10,6 +10,14 @@
 
 namespace asbal::dem::testing {
 
+// Sanitizer builds (-O0/-O1, Eigen not inlined) run the engine about 100× slower: the heavy physics
+// tests scale down there and say so.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 // Frictionless elastic spheres, total form: fn = kn·overlap (a conservative force).
 class ElasticLaw : public ContactLaw {
  public:

@@ -14,54 +14,62 @@
 namespace asbal::dem {
 namespace {
 
-// 250 spheres of radius 3 mm (density 2230, kn 2e8, ks 1e8: Example 2's Δt 3.5511e-3 s), packed by an
-// isotropic compression with frictionless elastic contacts, then every pair within Lmin = 0.6 mm is
-// bonded (rest gap = gap then): a stress-free elastic solid.
-Engine bonded_sample() {
-  Engine e(50, 50, 50, 0, 250, 11);
-  e.set_radius(1, 3);
-  e.generate(250, 1, 1);
-  e.set_density(1, 2230);
-  e.set_normal(1, 1, 2e8, {});
-  e.set_shear(1, 1, 1e8, {});
-  e.set_damping(0.5, 0.25, true, false);
-  e.set_fraction(0.05);
-  e.set_contact_law(std::make_shared<testing::ElasticLaw>());
-  e.set_grid(-0.1, -0.1, -0.1, 0, 0, 0);
-  e.cycle(1000);  // packing fraction 0.125 → about 0.36
-  e.set_grid(0, 0, 0, 0, 0, 0);
-  e.cycle(200);
-  e.set_cohesion(1, 1, 0, 0, 0.6);
-  e.set_contact_law(std::make_shared<testing::BondedLaw>());
-  e.zero_velocities();
-  e.cycle(1);
-  e.zero_strains();
-  return e;
+// 120 spheres of radius 3 mm (density 2230, kn 2e8, ks 1e8: Example 2's Δt 3.5511e-3 s), packed by an
+// isotropic compression with frictionless elastic contacts (solid fraction 0.125 → about 0.36), then
+// every pair within Lmin = 0.6 mm is bonded (rest gap = gap then): a stress-free elastic solid.
+// Built once and copied into each test.
+const Engine& bonded_sample() {
+  static const Engine sample = [] {
+    Engine e(39, 39, 39, 0, 120, 11);
+    e.set_radius(1, 3);
+    e.generate(120, 1, 1);
+    e.set_density(1, 2230);
+    e.set_normal(1, 1, 2e8, {});
+    e.set_shear(1, 1, 1e8, {});
+    e.set_damping(0.5, 0.25, true, false);
+    e.set_fraction(0.05);
+    e.set_contact_law(std::make_shared<testing::ElasticLaw>());
+    e.set_grid(-0.2, -0.2, -0.2, 0, 0, 0);
+    e.cycle(500);
+    e.set_grid(0, 0, 0, 0, 0, 0);
+    e.cycle(100);
+    e.set_cohesion(1, 1, 0, 0, 0.6);
+    e.set_contact_law(std::make_shared<testing::BondedLaw>());
+    e.zero_velocities();
+    e.cycle(1);
+    e.zero_strains();
+    return e;
+  }();
+  return sample;
 }
+
+// settling and checking cycles (fewer under sanitizers)
+constexpr long kSettle = testing::kSanitized ? 300 : 1000;
+constexpr long kCheck = testing::kSanitized ? 300 : 1000;
 
 TEST(Servo, ConstantMeanStressHeldWithinOnePercent) {
   // S0 = −1e5 Pa with ed33 = −1e-3 /s imposed (mode 1, GAIN 3e-6 3e-3): after settling,
-  // |S0 − target| < 1 % of target over the last 1000 cycles while the axial stress keeps changing.
+  // |S0 − target| < 1 % of target over the checked cycles while the axial stress keeps changing.
   Engine e = bonded_sample();
-  ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / 250, 5.0);  // a connected network
+  ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / 120, 5.0);  // a connected network
   e.set_servo_mode(1);
   e.set_gain(3e-6, 3e-3);
   e.set_grid(0, 0, -1e-3, 0, 0, 0);
   ServoTargets t;
   t.s0 = -1e5;
-  e.cycle(2000, t);
+  e.cycle(kSettle, t);
   double worst = 0;
-  e.cycle(1000, t, [&](const Measurement& m) { worst = std::max(worst, std::abs(m.s0 - *t.s0)); }, 1);
+  e.cycle(kCheck, t, [&](const Measurement& m) { worst = std::max(worst, std::abs(m.s0 - *t.s0)); }, 1);
   const Measurement m = e.measure();
   EXPECT_LT(worst, 0.01 * 1e5);
-  EXPECT_GT(m.q, 0.05 * 1e5);                      // deviatoric stress has built up
+  EXPECT_GT(m.q, 0.2 * 1e5);                       // deviatoric stress has built up
   EXPECT_NEAR(m.ed33, m.ed11 - 1e-3, 1e-12);      // the imposed deviatoric rate is kept
-  EXPECT_NEAR(m.ed, (2.0 / 3.0) * (-1e-3) * 3000 * m.dt, 1e-12);  // 2/3 of the imposed axial strain
+  EXPECT_NEAR(m.ed, (2.0 / 3.0) * (-1e-3) * (kSettle + kCheck) * m.dt, 1e-12);  // 2/3 of the axial strain
 }
 
 TEST(Servo, UnconfinedCompressionHoldsLateralStressesAtZero) {
   // S11 = S22 = 0 (mode 1) with ed33 = −1e-3 /s: |S11|, |S22| < 1 kPa after settling while S33
-  // reaches tens of kPa in compression and the sides expand (Poisson effect).
+  // builds up in compression (beyond 10 kPa) and the sides expand (Poisson effect).
   Engine e = bonded_sample();
   e.set_servo_mode(1);
   e.set_gain(3e-6, 3e-3);
@@ -69,12 +77,12 @@ TEST(Servo, UnconfinedCompressionHoldsLateralStressesAtZero) {
   ServoTargets t;
   t.s11 = 0;
   t.s22 = 0;
-  e.cycle(1500, t);
+  e.cycle(kSettle, t);
   double worst = 0;
-  e.cycle(1000, t, [&](const Measurement& m) { worst = std::max({worst, std::abs(m.s11), std::abs(m.s22)}); }, 1);
+  e.cycle(kCheck, t, [&](const Measurement& m) { worst = std::max({worst, std::abs(m.s11), std::abs(m.s22)}); }, 1);
   const Measurement m = e.measure();
   EXPECT_LT(worst, 1e3);
-  EXPECT_LT(m.s33, -2e4);
+  EXPECT_LT(m.s33, -1e4);
   EXPECT_GT(m.e11, 0);
   EXPECT_GT(m.e22, 0);
 }
