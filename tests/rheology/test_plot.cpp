@@ -1,6 +1,7 @@
 // The cairo plot module: tick generation, and files written in each format.
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>

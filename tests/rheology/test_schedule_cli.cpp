@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/core.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -50,17 +51,17 @@ struct Cli : ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(fs::exists(ASBAL_CLI)) << "build the asbal program first: " << ASBAL_CLI;
     dir = fs::temp_directory_path() /
-          ("asbal_test_cli_" + std::to_string(::getpid()) + "_" + testing::UnitTest::GetInstance()->current_test_info()->name());
+          fmt::format("asbal_test_cli_{}_{}", ::getpid(), testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
   Result run(const std::string& args) const {
     const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = std::string("'") + ASBAL_CLI + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const std::string cmd = fmt::format("'{}' {} >'{}' 2>'{}'", ASBAL_CLI, args, out.string(), err.string());
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
-  std::string at(const std::string& name) const { return "'" + (dir / name).string() + "'"; }
+  std::string at(const std::string& name) const { return fmt::format("'{}'", (dir / name).string()); }
 };
 
 }  // namespace
