@@ -24,26 +24,22 @@ LminTable uniform_lmin(double l) {
   return t;
 }
 
-// All 27 images tried explicitly (no nearest-image arithmetic shared with the engine).
+// All images tried explicitly (no nearest-image arithmetic shared with the engine); plain doubles
+// keep it quick in unoptimised sanitizer builds.
 std::set<std::pair<int, int>> all_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g) {
   std::set<std::pair<int, int>> out;
+  const double Lx = g.L.x(), Ly = g.L.y(), Lz = g.L.z(), st = g.step;
   for (int a = 0; a < p.size(); ++a)
     for (int b = a + 1; b < p.size(); ++b) {
+      const double dx0 = p.pos[b][0] - p.pos[a][0], dy0 = p.pos[b][1] - p.pos[a][1], dz0 = p.pos[b][2] - p.pos[a][2];
       double best = 1e300;
       for (int iy = -1; iy <= 1; ++iy)
-        for (int ix = -1; ix <= 1; ++ix)
+        for (int ix = -2; ix <= 2; ++ix)  // the step can need a second x image
           for (int iz = -1; iz <= 1; ++iz) {
-            const Vec3 img = p.pos[b] + Vec3(ix * g.L.x() + iy * g.step, iy * g.L.y(), iz * g.L.z());
-            best = std::min(best, (img - p.pos[a]).norm());
+            const double dx = dx0 + ix * Lx + iy * st, dy = dy0 + iy * Ly, dz = dz0 + iz * Lz;
+            best = std::min(best, dx * dx + dy * dy + dz * dz);
           }
-      // the x shift by the step can need one more x image
-      for (int iy : {-1, 1})
-        for (int ix : {-2, 2})
-          for (int iz = -1; iz <= 1; ++iz) {
-            const Vec3 img = p.pos[b] + Vec3(ix * g.L.x() + iy * g.step, iy * g.L.y(), iz * g.L.z());
-            best = std::min(best, (img - p.pos[a]).norm());
-          }
-      if (within_contact_range(best, p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1]))
+      if (within_contact_range(std::sqrt(best), p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1]))
         out.insert({a, b});
     }
   return out;

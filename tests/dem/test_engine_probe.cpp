@@ -27,9 +27,10 @@ TEST(EngineProbe, SimpleCubicLatticeModulusAndStateRestored) {
   e.cycle(2);
   const auto before = e.serialize();
   const double expected = 2 * R * kn / (a * a);
-  EXPECT_NEAR(e.probe(ProbeComponent::E11), expected, 1e-3 * expected);
-  EXPECT_NEAR(e.probe(ProbeComponent::E22), expected, 1e-3 * expected);
-  EXPECT_NEAR(e.probe(ProbeComponent::E1M2), expected, 1e-3 * expected);
+  const long cycles = testing::kSanitized ? 50 : 500;  // the lattice stays affine: no settling needed
+  EXPECT_NEAR(e.probe(ProbeComponent::E11, 1e-4, cycles), expected, 1e-3 * expected);
+  EXPECT_NEAR(e.probe(ProbeComponent::E22, 1e-4, cycles), expected, 1e-3 * expected);
+  EXPECT_NEAR(e.probe(ProbeComponent::E1M2, 1e-4, cycles), expected, 1e-3 * expected);
   EXPECT_TRUE(e.serialize() == before);  // restored bitwise
   EXPECT_THROW(e.probe(ProbeComponent::E23), std::invalid_argument);
 }

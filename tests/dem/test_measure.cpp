@@ -62,13 +62,18 @@ TEST(MeasureStress, RandomAssemblyEqualsIndependentContactSum) {
   int contacts = 0;
   for (int a = 0; a < p.size(); ++a)
     for (int b = a + 1; b < p.size(); ++b) {
-      Vec3 best = Vec3::Constant(1e9);
+      double bx = 0, by = 0, bz = 0, b2 = 1e300;  // plain doubles: quick in sanitizer builds too
       for (int i = -1; i <= 1; ++i)
         for (int j = -1; j <= 1; ++j)
           for (int k = -1; k <= 1; ++k) {
-            const Vec3 d = p.pos[b] + Vec3(i * L.x(), j * L.y(), k * L.z()) - p.pos[a];
-            if (d.norm() < best.norm()) best = d;
+            const double dx = p.pos[b][0] + i * L[0] - p.pos[a][0], dy = p.pos[b][1] + j * L[1] - p.pos[a][1],
+                         dz = p.pos[b][2] + k * L[2] - p.pos[a][2];
+            if (dx * dx + dy * dy + dz * dz < b2) {
+              b2 = dx * dx + dy * dy + dz * dz;
+              bx = dx, by = dy, bz = dz;
+            }
           }
+      const Vec3 best(bx, by, bz);
       const double ra = p.radius[a], rb = p.radius[b];
       const double overlap = ra + rb - best.norm();
       if (overlap < 0) continue;

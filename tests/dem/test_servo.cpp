@@ -14,25 +14,30 @@
 namespace asbal::dem {
 namespace {
 
-// 120 spheres of radius 3 mm (density 2230, kn 2e8, ks 1e8: Example 2's Δt 3.5511e-3 s), packed by an
+// Spheres of radius 3 mm (density 2230, kn 2e8, ks 1e8: Example 2's Δt 3.5511e-3 s), packed by an
 // isotropic compression with frictionless elastic contacts (solid fraction 0.125 → about 0.36), then
 // every pair within Lmin = 0.6 mm is bonded (rest gap = gap then): a stress-free elastic solid.
-// Built once and copied into each test.
+// Built once and copied into each test. Under sanitizers: 60 spheres, half the cycles.
+constexpr int kParticles = testing::kSanitized ? 60 : 120;
+
 const Engine& bonded_sample() {
   static const Engine sample = [] {
-    Engine e(39, 39, 39, 0, 120, 11);
+    const int n = kParticles;
+    const double edge = 39 * std::cbrt(n / 120.0);
+    Engine e(edge, edge, edge, 0, n, 11);
     e.set_radius(1, 3);
-    e.generate(120, 1, 1);
+    e.generate(n, 1, 1);
     e.set_density(1, 2230);
     e.set_normal(1, 1, 2e8, {});
     e.set_shear(1, 1, 1e8, {});
     e.set_damping(0.5, 0.25, true, false);
     e.set_fraction(0.05);
     e.set_contact_law(std::make_shared<testing::ElasticLaw>());
-    e.set_grid(-0.2, -0.2, -0.2, 0, 0, 0);
-    e.cycle(500);
+    const long shorter = testing::kSanitized ? 2 : 1;
+    e.set_grid(-0.2 * shorter, -0.2 * shorter, -0.2 * shorter, 0, 0, 0);
+    e.cycle(500 / shorter);
     e.set_grid(0, 0, 0, 0, 0, 0);
-    e.cycle(100);
+    e.cycle(100 / shorter);
     e.set_cohesion(1, 1, 0, 0, 0.6);
     e.set_contact_law(std::make_shared<testing::BondedLaw>());
     e.zero_velocities();
@@ -44,14 +49,14 @@ const Engine& bonded_sample() {
 }
 
 // settling and checking cycles (fewer under sanitizers)
-constexpr long kSettle = testing::kSanitized ? 300 : 1000;
-constexpr long kCheck = testing::kSanitized ? 300 : 1000;
+constexpr long kSettle = testing::kSanitized ? 150 : 1000;
+constexpr long kCheck = testing::kSanitized ? 150 : 1000;
 
 TEST(Servo, ConstantMeanStressHeldWithinOnePercent) {
   // S0 = −1e5 Pa with ed33 = −1e-3 /s imposed (mode 1, GAIN 3e-6 3e-3): after settling,
   // |S0 − target| < 1 % of target over the checked cycles while the axial stress keeps changing.
   Engine e = bonded_sample();
-  ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / 120, 5.0);  // a connected network
+  ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / kParticles, 5.0);  // a connected network
   e.set_servo_mode(1);
   e.set_gain(3e-6, 3e-3);
   e.set_grid(0, 0, -1e-3, 0, 0, 0);
@@ -62,7 +67,7 @@ TEST(Servo, ConstantMeanStressHeldWithinOnePercent) {
   e.cycle(kCheck, t, [&](const Measurement& m) { worst = std::max(worst, std::abs(m.s0 - *t.s0)); }, 1);
   const Measurement m = e.measure();
   EXPECT_LT(worst, 0.01 * 1e5);
-  EXPECT_GT(m.q, 0.2 * 1e5);                       // deviatoric stress has built up
+  EXPECT_GT(m.q, (testing::kSanitized ? 0.1 : 0.2) * 1e5);  // deviatoric stress has built up
   EXPECT_NEAR(m.ed33, m.ed11 - 1e-3, 1e-12);      // the imposed deviatoric rate is kept
   EXPECT_NEAR(m.ed, (2.0 / 3.0) * (-1e-3) * (kSettle + kCheck) * m.dt, 1e-12);  // 2/3 of the axial strain
 }
