@@ -21,36 +21,35 @@ double peak(const std::vector<r::Sample>& v) {
   return p;
 }
 
-// Classical RK4 on the element's own ODE with steps aligned to the stage boundaries; returns the
-// stress at the end of each stage. State: Maxwell σ; Kelvin ε; Burgers (σ, εk).
+// Classical RK4 on the element's own ODE, written as y' = M y + c·rate with steps aligned to the
+// stage boundaries; returns the stress at the end of each stage. State y: Maxwell (σ, –);
+// Kelvin (ε, –); Burgers (σ, εk).
 std::vector<double> rk4_stage_ends(const r::Element& e, const r::Schedule& sch, double h) {
+  double m00 = 0, m01 = 0, m10 = 0, m11 = 0, c0 = 1;
+  if (const auto* m = std::get_if<r::Maxwell>(&e)) {
+    m00 = -m->E / m->eta, c0 = m->E;
+  } else if (const auto* g = std::get_if<r::Burgers>(&e)) {
+    m00 = -g->E1 / g->eta1 - g->E1 / g->eta2, m01 = g->E1 * g->E2 / g->eta2, c0 = g->E1;
+    m10 = 1 / g->eta2, m11 = -g->E2 / g->eta2;
+  }
   std::vector<double> out;
-  double y0 = 0, y1 = 0;  // σ (or ε), εk
+  double y0 = 0, y1 = 0;
   for (const auto& st : sch.stages) {
-    const double rate = st.rate;
-    auto f = [&](double a, double b, double& da, double& db) {
-      if (auto* m = std::get_if<r::Maxwell>(&e)) {
-        da = m->E * (rate - a / m->eta), db = 0;
-      } else if (std::holds_alternative<r::Kelvin>(e)) {
-        da = rate, db = 0;
-      } else {
-        const auto& g = std::get<r::Burgers>(e);
-        da = g.E1 * (rate - a / g.eta1 - (a - g.E2 * b) / g.eta2);
-        db = (a - g.E2 * b) / g.eta2;
-      }
-    };
+    const double f0 = c0 * st.rate;
     const auto n = static_cast<long long>(std::llround((st.t_end - st.t_start) / h));
     for (long long i = 0; i < n; ++i) {
-      double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
-      f(y0, y1, k1a, k1b);
-      f(y0 + 0.5 * h * k1a, y1 + 0.5 * h * k1b, k2a, k2b);
-      f(y0 + 0.5 * h * k2a, y1 + 0.5 * h * k2b, k3a, k3b);
-      f(y0 + h * k3a, y1 + h * k3b, k4a, k4b);
+      const double k1a = m00 * y0 + m01 * y1 + f0, k1b = m10 * y0 + m11 * y1;
+      const double a2 = y0 + 0.5 * h * k1a, b2 = y1 + 0.5 * h * k1b;
+      const double k2a = m00 * a2 + m01 * b2 + f0, k2b = m10 * a2 + m11 * b2;
+      const double a3 = y0 + 0.5 * h * k2a, b3 = y1 + 0.5 * h * k2b;
+      const double k3a = m00 * a3 + m01 * b3 + f0, k3b = m10 * a3 + m11 * b3;
+      const double a4 = y0 + h * k3a, b4 = y1 + h * k3b;
+      const double k4a = m00 * a4 + m01 * b4 + f0, k4b = m10 * a4 + m11 * b4;
       y0 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
       y1 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
     }
-    if (auto* k = std::get_if<r::Kelvin>(&e))
-      out.push_back(k->E * y0 + k->eta * rate);
+    if (const auto* k = std::get_if<r::Kelvin>(&e))
+      out.push_back(k->E * y0 + k->eta * st.rate);
     else
       out.push_back(y0);
   }
