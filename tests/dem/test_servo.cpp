@@ -53,12 +53,12 @@ constexpr long kSettle = testing::kSanitized ? 150 : 1000;
 constexpr long kCheck = testing::kSanitized ? 150 : 1000;
 
 TEST(Servo, ConstantMeanStressHeldWithinOnePercent) {
-  // S0 = −1e5 Pa with ed33 = −1e-3 /s imposed (mode 1, GAIN 3e-6 3e-3): after settling,
+  // S0 = −1e5 Pa with ed33 = −1e-3 /s imposed (mode 1, GAIN 3e-6 3e-2): after settling,
   // |S0 − target| < 1 % of target over the checked cycles while the axial stress keeps changing.
   Engine e = bonded_sample();
   ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / kParticles, 5.0);  // a connected network
   e.set_servo_mode(1);
-  e.set_gain(3e-6, 3e-3);
+  e.set_gain(3e-6, 3e-2);  // edmax high enough to reach the target within the settling cycles
   e.set_grid(0, 0, -1e-3, 0, 0, 0);
   ServoTargets t;
   t.s0 = -1e5;
