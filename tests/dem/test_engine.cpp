@@ -266,6 +266,37 @@ TEST(EngineGuards, NotFiniteForce) {
   }
 }
 
+TEST(EngineDamping, MassProportionalDecayIsAnalytic) {
+  // A free sphere: v_n = v0·[(1 − αΔt/2)/(1 + αΔt/2)]^n with α = 2·frac·(2π·freq); 1e-12 relative.
+  Engine e = two_spheres(10.0);
+  e.set_damping(0.5, 0.25, true, false);
+  e.set_velocity(0, {0.01, 0, 0}, {0, 0, 0.02});
+  const int n = 40;
+  e.cycle(n);
+  const double h = e.time_step(), alpha = 2 * 0.5 * (2 * M_PI * 0.25);
+  const double f = std::pow((1 - 0.5 * alpha * h) / (1 + 0.5 * alpha * h), n);
+  EXPECT_NEAR(e.particles().vel[0].x(), 0.01 * f, 1e-12 * 0.01);
+  EXPECT_NEAR(e.particles().spin[0].z(), 0.02 * f, 1e-12 * 0.02);
+}
+
+TEST(EngineDamping, StiffnessProportionalDampingDissipatesACollision) {
+  // Head-on collision of two spheres on frictionless linear springs: without damping the relative
+  // speed comes back to 1e-3 relative; with β = 2·frac/(2π·freq) on Type I contacts it comes back slower.
+  auto rebound = [](bool stiff) {
+    Engine e = two_spheres(2.02);
+    e.set_fraction(0.02);
+    e.set_contact_law(std::make_shared<testing::ElasticLaw>());
+    e.set_damping(0.05, 1.0 / (2 * M_PI), false, stiff);  // β = 0.1 s; contact period about 9 s
+    e.set_velocity(0, {1e-3, 0, 0}, Vec3::Zero());
+    e.set_velocity(1, {-1e-3, 0, 0}, Vec3::Zero());
+    e.cycle(3000);
+    EXPECT_EQ(e.contact_count(), 0);  // apart again
+    return (e.particles().vel[1] - e.particles().vel[0]).x() / 2e-3;
+  };
+  EXPECT_NEAR(rebound(false), 1.0, 1e-3);
+  EXPECT_LT(rebound(true), 0.99);
+}
+
 TEST(EngineGeneration, ReproducibleAndWithoutOverlaps) {
   // Same seed → same positions; GEN SEED shifts the stream; no two spheres overlap (exact check).
   Engine a = example2(true), b = example2(true);
