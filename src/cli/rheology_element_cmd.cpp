@@ -191,12 +191,11 @@ void run_sweep(const SweepOptions& o) {
   for (int i = 0; i < o.points; ++i) {
     const double fi = o.fmin * std::pow(o.fmax / o.fmin, static_cast<double>(i) / (o.points - 1));
     const double w = 2 * std::numbers::pi * fi;
-    const auto e = rh::complex_modulus(set.element, w);
-    const double deg = std::arg(e) * 180 / std::numbers::pi;
-    f.push_back(fi), storage.push_back(e.real()), loss.push_back(e.imag()), mag.push_back(std::abs(e)), phase.push_back(deg);
-    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", fi, w, e.real(), e.imag(), std::abs(e), deg);
-    rows.push_back({{"f_Hz", fi}, {"omega_rad_s", w}, {"storage_Pa", e.real()}, {"loss_Pa", e.imag()},
-                    {"abs_Pa", std::abs(e)}, {"phase_deg", deg}});
+    const auto m = rh::dynamic_modulus(set.element, w);
+    f.push_back(fi), storage.push_back(m.storage), loss.push_back(m.loss), mag.push_back(m.magnitude), phase.push_back(m.phase_deg);
+    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", fi, w, m.storage, m.loss, m.magnitude, m.phase_deg);
+    rows.push_back({{"f_Hz", fi}, {"omega_rad_s", w}, {"storage_Pa", m.storage}, {"loss_Pa", m.loss},
+                    {"abs_Pa", m.magnitude}, {"phase_deg", m.phase_deg}});
   }
   std::vector<std::string> written;
   write_atomic(prefix + ".csv", csv);

@@ -1,6 +1,7 @@
 #include "rheology/elements.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/core.h>
@@ -146,6 +147,9 @@ std::string element_kind(const Element& e) {
 }
 std::complex<double> complex_modulus(const Element& e, double omega) {
   return std::visit([omega](const auto& el) { return el.complex_modulus(omega); }, e);
+}
+DynamicModulus dynamic_modulus(std::complex<double> e) {
+  return {e.real(), e.imag(), std::abs(e), std::atan2(e.imag(), e.real()) * 180 / std::numbers::pi};
 }
 void validate(const Element& e) {
   std::visit([](const auto& el) { el.validate(); }, e);

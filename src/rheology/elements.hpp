@@ -112,6 +112,14 @@ using Element = std::variant<Maxwell, Kelvin, Burgers>;
 
 std::string element_kind(const Element& e);                       // "maxwell", "kelvin", "burgers"
 std::complex<double> complex_modulus(const Element& e, double omega);
+
+// E*(ω) split as the dissertation tabulates it: storage E' = Re E*, loss E'' = Im E*, |E*|, and the
+// phase angle δ = atan2(E'', E') in degrees.
+struct DynamicModulus {
+  double storage, loss, magnitude, phase_deg;
+};
+DynamicModulus dynamic_modulus(std::complex<double> e_star);
+inline DynamicModulus dynamic_modulus(const Element& e, double omega) { return dynamic_modulus(complex_modulus(e, omega)); }
 void validate(const Element& e);
 
 }  // namespace asbal::rheology

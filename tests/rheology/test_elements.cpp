@@ -173,6 +173,11 @@ TEST(Elements, ComplexModulusMaxwellKelvinAnalytic) {
     EXPECT_NEAR(em.real(), m.E * wT * wT / den, 1e-13 * m.E);
     EXPECT_NEAR(em.imag(), m.E * wT / den, 1e-13 * m.E);
     EXPECT_NEAR(std::arg(em), std::atan2(1.0, wT), 1e-13);
+    const auto dm = r::dynamic_modulus(r::Element{m}, w);
+    EXPECT_NEAR(dm.storage, m.E * wT * wT / den, 1e-13 * m.E);
+    EXPECT_NEAR(dm.loss, m.E * wT / den, 1e-13 * m.E);
+    EXPECT_NEAR(dm.magnitude, m.E * wT / std::sqrt(den), 1e-13 * m.E);
+    EXPECT_NEAR(dm.phase_deg, std::atan2(1.0, wT) * 180 / std::numbers::pi, 1e-11);
     const auto ek = k.complex_modulus(w);
     EXPECT_DOUBLE_EQ(ek.real(), k.E);
     EXPECT_DOUBLE_EQ(ek.imag(), w * k.eta);
