@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# asbal against LAMMPS (pair_style gran/hooke/history) on the same saved packings, same time step:
+# throughput (atom-steps/s, 1 thread, runs alternating) and the mean pressure after the same small
+# isotropic strain. Usage (from the repository root, after building build/p):
+#   bench/compare_lammps.sh [N ...]            default N: 10000 100000
+# Environment: ASBAL (default build/p/asbal), LMP (default lmp), RUNS (alternating runs each, default 2),
+#   DIR (packings and logs, default packings), STRAIN_N (packing of the pressure check, default 10000),
+#   STRAIN (default -1e-4), STRAIN_STEPS (default 2000).
+# Debian 12 ships LAMMPS 20220106 (it reports itself as "29 Sep 2021 - Update 2"), without the
+# OPENMP package: the comparison is one thread.
+set -euo pipefail
+
+ASBAL=${ASBAL:-build/p/asbal}
+LMP=${LMP:-lmp}
+RUNS=${RUNS:-2}
+DIR=${DIR:-packings}
+STRAIN_N=${STRAIN_N:-10000}
+STRAIN=${STRAIN:--1e-4}
+STRAIN_STEPS=${STRAIN_STEPS:-2000}
+HERE=$(cd "$(dirname "$0")" && pwd)
+NS=("$@")
+[ ${#NS[@]} -gt 0 ] || NS=(10000 100000)
+
+if ! command -v "$LMP" >/dev/null 2>&1; then
+  echo "installing Debian's lammps package" >&2
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq && $SUDO apt-get install -y -qq lammps >/dev/null
+fi
+[ -x "$ASBAL" ] || { echo "compare_lammps: $ASBAL not found (build it: cmake --build build/p --target asbal_cli)" >&2; exit 1; }
+mkdir -p "$DIR"
+echo "LAMMPS: $("$LMP" -h </dev/null | grep -m1 'Large-scale' | sed 's/.*Simulator - //')" \
+     "(package $(dpkg-query -W -f='${Version}' lammps 2>/dev/null || echo '?'))"
+
+# Material of `asbal bench` elastic mode: 6 mm spheres, 2230 kg/m³, kn 2.5e5 N/m, kt = kn/2,
+# friction 0.7, restitution 0.5 -> gamma_n = 2 zeta sqrt(kn/meff), meff = m/2; gamma_t = gamma_n/2,
+# which is what asbal's stiffness-proportional damping beta = meff gamma_n / kn gives with ks = kn/2.
+read -r KN KT GN GT DT <<<"$(awk 'BEGIN { pi = atan2(0, -1); r = 0.003; m = 2230 * 4 / 3 * pi * r^3;
+  kn = 2.5e5; e = 0.5; le = log(e); z = -le / sqrt(pi * pi + le * le); gn = 2 * z * sqrt(kn / (m / 2));
+  printf "%.17g %.17g %.17g %.17g %.17g\n", kn, kn / 2, gn, gn / 2, 2e-6 }')"
+
+"$ASBAL" bench --write-packing --n "$(IFS=,; echo "${NS[*]}"),$STRAIN_N" --packing-dir "$DIR" >/dev/null
+
+lammps_rate() {  # N steps -> atom-steps/s of the timed run
+  local n=$1 steps=$2 log="$DIR/lammps_$1.log"
+  "$LMP" -nocite -screen none -log "$log" -in "$HERE/lammps/in.throughput.lmp" -var data "$DIR/packing_$n.data" \
+    -var kn "$KN" -var kt "$KT" -var gn "$GN" -var gt "$GT" -var dt "$DT" \
+    -var warm $((steps / 5 > 5 ? steps / 5 : 5)) -var steps "$steps" >/dev/null
+  awk -v n="$n" -v s="$steps" '/^Loop time of/ { t = $4 } END { printf "%.6g\n", n * s / t }' "$log"
+}
+asbal_rate() {
+  local n=$1 steps=$2
+  "$ASBAL" bench --n "$n" --mode elastic --threads 1 --cycles "$steps" --warmup $((steps / 5 > 5 ? steps / 5 : 5)) \
+    --repeats 1 --packing-dir "$DIR" | awk -v n="$n" '$1 == n { printf "%.6g\n", $6 * 1e6 }'
+}
+
+printf '\n%8s %6s %14s %14s %8s %16s\n' N steps "LAMMPS a-s/s" "asbal a-s/s" ratio "ratio range"
+for n in "${NS[@]}"; do
+  steps=$((10000000 / n)); [ $steps -ge 50 ] || steps=50
+  best_l=0; best_a=0; rmin=1e300; rmax=0
+  for ((k = 0; k < RUNS; ++k)); do
+    l=$(lammps_rate "$n" "$steps"); a=$(asbal_rate "$n" "$steps")
+    echo "  run $((k + 1)) N=$n: LAMMPS $l, asbal $a atom-steps/s" >&2
+    read -r best_l best_a rmin rmax <<<"$(awk -v l="$l" -v a="$a" -v bl="$best_l" -v ba="$best_a" -v lo="$rmin" -v hi="$rmax" \
+      'BEGIN { r = a / l; printf "%s %s %s %s\n", (l > bl ? l : bl), (a > ba ? a : ba), (r < lo ? r : lo), (r > hi ? r : hi) }')"
+  done
+  awk -v n="$n" -v s="$steps" -v l="$best_l" -v a="$best_a" -v lo="$rmin" -v hi="$rmax" \
+    'BEGIN { printf "%8d %6d %14.4g %14.4g %8.3f %7.3f .. %-6.3f\n", n, s, l, a, a / l, lo, hi }'
+done
+echo "(best of $RUNS alternating runs each; ratio = asbal/LAMMPS of the bests; range: the ratios of each alternating pair)"
+
+# Pressure check: no contact damping in either code (asbal's damping sees the affine velocity of the
+# strain, LAMMPS's does not), the same strain of every edge applied over the same steps.
+SCALE=$(awk -v e="$STRAIN" 'BEGIN { printf "%.17g", 1 + e }')
+log="$DIR/lammps_strain_$STRAIN_N.log"
+"$LMP" -nocite -screen none -log "$log" -in "$HERE/lammps/in.strain.lmp" -var data "$DIR/packing_$STRAIN_N.data" \
+  -var kn "$KN" -var kt "$KT" -var gn 0 -var gt 0 -var dt "$DT" -var scale "$SCALE" -var steps "$STRAIN_STEPS" >/dev/null
+read -r LP0 LP1 <<<"$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { v[++k] = $2 } /^Loop time/ { on = 0 }
+  END { print v[1], v[k] }' "$log")"
+line=$("$ASBAL" bench --n "$STRAIN_N" --strain "$STRAIN" --cycles "$STRAIN_STEPS" --restitution 0 --packing-dir "$DIR")
+read -r AP0 AP0X AP1 AP1X <<<"$(echo "$line" | sed 's/[()]//g' | awk '{ print $11, $14, $16, $19 }')"
+echo
+echo "mean pressure (Pa), N = $STRAIN_N, edges x $SCALE over $STRAIN_STEPS steps, no contact damping:"
+awk -v l0="$LP0" -v l1="$LP1" -v a0="$AP0" -v a1="$AP1" -v x0="$AP0X" -v x1="$AP1X" 'BEGIN {
+  printf "  before: LAMMPS %.6g  asbal %.6g (true branch vectors %.6g)\n", l0, a0, x0
+  printf "  after:  LAMMPS %.6g  asbal %.6g (true branch vectors %.6g)\n", l1, a1, x1
+  d = (x1 - l1) / l1; da = (a1 - l1) / l1
+  printf "  difference after: %+.3f %% (true branch), %+.3f %% (ASBAL (Ra+Rb)n arm): %s\n", 100 * d, 100 * da,
+    (d < 0.02 && d > -0.02 ? "within 2 %" : "NOT within 2 %")
+  exit (d < 0.02 && d > -0.02) ? 0 : 1 }'

@@ -1,0 +1,194 @@
+#include "dem/bench.hpp"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace asbal::dem {
+
+BenchMode bench_mode(const std::string& name) {
+  if (name == "elastic") return BenchMode::Elastic;
+  if (name == "binder") return BenchMode::Binder;
+  if (name == "asbal1995") return BenchMode::Asbal1995;
+  throw std::invalid_argument(fmt::format("unknown bench mode '{}' (expected elastic, binder or asbal1995)", name));
+}
+
+std::string bench_mode_name(BenchMode m) {
+  switch (m) {
+    case BenchMode::Elastic: return "elastic";
+    case BenchMode::Binder: return "binder";
+    case BenchMode::Asbal1995: return "asbal1995";
+  }
+  return "?";
+}
+
+double lammps_gamma_n(double kn, double mass, double e) {
+  if (!(e > 0)) return 0;
+  const double meff = mass / 2;
+  const double le = std::log(e);
+  const double zeta = -le / std::sqrt(M_PI * M_PI + le * le);
+  return 2 * zeta * std::sqrt(kn / meff);
+}
+
+Engine bench_engine(const Packing& p, BenchMode mode, const BenchMaterial& mt) {
+  Engine e = engine_from_packing(p, mt.density);
+  const bool binder = mode != BenchMode::Elastic;
+  const Burgers bn = binder ? Burgers{mt.Km, mt.Cm, mt.Kk, mt.Ck} : Burgers{};
+  const Burgers bs = binder ? Burgers{mt.Km / 2, mt.Cm / 2, mt.Kk / 2, mt.Ck / 2} : Burgers{};
+  e.set_normal(1, 1, mt.kn, bn);
+  e.set_shear(1, 1, mt.ks, bs);
+  e.set_friction(1, 1, mt.friction, 0);
+  e.set_cohesion(1, 1, 0, 0, binder ? mt.lmin : 0);
+  e.set_binder_integration(mode == BenchMode::Asbal1995 ? BinderIntegration::Asbal1995 : BinderIntegration::Exact);
+  double rmin = p.radius[0];
+  for (double r : p.radius) rmin = std::min(rmin, r);
+  const double mmin = mt.density * (4.0 / 3.0) * M_PI * rmin * rmin * rmin;
+  e.set_fraction(mt.dt / (2 * std::sqrt(mmin / mt.kn)));  // Δt = f·2·sqrt(m_min/k_max) = dt
+  // β = meff·γn/kn = frac/(π·freq) with frac = 0.5.
+  const double beta = (mmin / 2) * lammps_gamma_n(mt.kn, mmin, mt.restitution) / mt.kn;
+  if (beta > 0) e.set_damping(0.5, 0.5 / (M_PI * beta), false, true);
+  return e;
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) * 1024.0;
+}
+
+BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
+                      const BenchMaterial& mt) {
+  Engine e = bench_engine(p, mode, mt);
+  e.set_threads(threads);
+  if (warmup > 0) e.cycle(warmup);
+  BenchResult r;
+  r.n = p.size();
+  r.mode = bench_mode_name(mode);
+  r.threads = threads;
+  r.cycles = cycles;
+  for (int k = 0; k < std::max(1, repeats); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    e.cycle(cycles);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds.push_back(s);
+    r.best_seconds = k == 0 ? s : std::min(r.best_seconds, s);
+  }
+  const Measurement m = e.measure();
+  r.particle_cycles_per_s = r.best_seconds > 0 ? static_cast<double>(r.n) * static_cast<double>(cycles) / r.best_seconds : 0;
+  r.contacts_per_particle = static_cast<double>(m.n_contacts) / r.n;
+  r.coordination = m.coord;
+  r.solid_fraction = 1 - m.vma;
+  r.peak_rss_bytes = peak_rss_bytes();
+  r.peak_bytes_per_particle = r.peak_rss_bytes / r.n;
+  return r;
+}
+
+PackingProtocol bench_protocol(int n) {
+  PackingProtocol q;
+  q.n = n;
+  return q;
+}
+
+Packing bench_packing(int n, const std::string& dir, bool verbose) {
+  const std::string csv = dir.empty() ? "" : fmt::format("{}/packing_{}.csv", dir, n);
+  if (!csv.empty() && std::filesystem::exists(csv)) return read_packing_csv(csv);
+  const auto t0 = std::chrono::steady_clock::now();
+  Packing p;
+  if (n >= kTileAbove && n % 8 == 0) {
+    p = tile_packing(bench_packing(n / 8, dir, verbose), 2);
+  } else {
+    p = build_packing(bench_protocol(n), [&](const std::string& stage, const Measurement& m) {
+      if (verbose)
+        fmt::print(stderr, "packing {}: {} cycle {} solid fraction {:.4f} S0 {:.4g} Pa coordination {:.3f}\n", n,
+                   stage, m.cycle, 1 - m.vma, m.s0, m.coord);
+    });
+  }
+  if (verbose)
+    fmt::print(stderr, "packing {}: built in {:.1f} s\n", n,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (!csv.empty()) {
+    std::filesystem::create_directories(dir);
+    write_packing_csv(p, csv);
+    write_lammps_data(p, BenchMaterial{}.density, fmt::format("{}/packing_{}.data", dir, n));
+  }
+  return p;
+}
+
+std::string run_in_child(const std::function<std::string()>& f) {
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("bench: pipe failed");
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("bench: fork failed");
+  if (pid == 0) {
+    close(fd[0]);
+    std::string out;
+    int code = 0;
+    try {
+      out = "ok\n" + f();
+    } catch (const std::exception& ex) {
+      out = std::string("error\n") + ex.what();
+      code = 1;
+    }
+    for (std::size_t done = 0; done < out.size();) {
+      const ssize_t w = write(fd[1], out.data() + done, out.size() - done);
+      if (w <= 0) break;
+      done += static_cast<std::size_t>(w);
+    }
+    close(fd[1]);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    _exit(code);
+  }
+  close(fd[1]);
+  std::string got;
+  char buf[4096];
+  for (ssize_t r; (r = read(fd[0], buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(r));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got.starts_with("ok\n") && WIFEXITED(status) && WEXITSTATUS(status) == 0) return got.substr(3);
+  if (got.starts_with("error\n")) throw std::runtime_error(got.substr(6));
+  throw std::runtime_error(fmt::format("bench: the measuring process died (status {})", status));
+}
+
+namespace {
+double exact_pressure(const Engine& e) {
+  double w = 0;
+  for (const ContactView& c : e.contacts()) w += c.force_on_b.dot(c.branch);
+  const Vec3 L = e.cell();
+  return w / (3 * L.x() * L.y() * L.z());
+}
+}  // namespace
+
+StrainCheck strain_check(const Packing& p, double strain, long cycles, const BenchMaterial& mt, int threads) {
+  if (cycles < 1 || !(strain > -1)) throw std::invalid_argument("strain check: needs cycles >= 1 and strain > -1");
+  Engine e = bench_engine(p, BenchMode::Elastic, mt);
+  e.set_threads(threads);
+  const double rate = std::expm1(std::log1p(strain) / static_cast<double>(cycles)) / e.time_step();
+  StrainCheck r;
+  // The stress of a cycle is that of the positions before its motion step: cycle 1 gives the
+  // packing's, and one cycle at rest after the strained ones gives the strained positions'.
+  e.set_grid(rate, rate, rate, 0, 0, 0);
+  e.cycle(1);
+  r.p0_asbal = -e.measure().s0;
+  r.p0_exact = exact_pressure(e);
+  e.cycle(cycles - 1);
+  e.set_grid(0, 0, 0, 0, 0, 0);
+  e.cycle(1);
+  r.p1_asbal = -e.measure().s0;
+  r.p1_exact = exact_pressure(e);
+  r.contacts_per_particle = static_cast<double>(e.contact_count()) / p.size();
+  return r;
+}
+
+}  // namespace asbal::dem
