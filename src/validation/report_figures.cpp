@@ -202,6 +202,9 @@ std::vector<std::string> write_figures(const Validation& v, const std::string& f
         add(f.axes(), fmt::format("{:.0f} C", T), m, &Curve::dev_strain_pct, panels[k].y);
       }
       f.axes().legend_corner = panels[k].corner;
+      // Unconfined specimens come apart after the peak and their lateral strain runs on; show the
+      // range of the constant-P figures.
+      f.axes().xrange = std::make_pair(0.0, 14.0);
       if (any) save(f, fmt::format("fig4_{}_{}_{}", first + k, unconfined ? "unconfined" : "constp", panels[k].stem));
     }
   }
