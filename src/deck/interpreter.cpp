@@ -38,6 +38,8 @@ struct Interpreter::Session {
   std::unique_ptr<VtkWriter> vtk;
   std::vector<std::string> files;
   bool stopped = false;
+  bool progress_shown = false;
+  Clock::time_point last_progress{};
 
   Session(const Deck& d, RunOptions o) : deck(d), opt(std::move(o)) {}
   dem::Engine& eng() {
@@ -170,11 +172,15 @@ void do_fix(S& s, const Command& c) {
 void do_zero(S& s, const Command&) { s.eng().zero_velocities(); }
 void do_twod(S& s, const Command&) { s.eng().set_2d(true); }
 
-void print_progress(const S& s, long cycle_now, long deck_done, double rate, bool last) {
+// The progress line covers the whole deck: rate and time left from the deck's cycles so far.
+void print_progress(S& s, long cycle_now, long deck_done) {
+  double secs = std::chrono::duration<double>(Clock::now() - s.started).count();
+  double rate = secs > 0 ? static_cast<double>(deck_done) / secs : 0;
   double left = rate > 0 ? static_cast<double>(s.deck_cycles - deck_done) / rate : 0;
-  std::fprintf(stderr, "\r  cycle %ld   %.0f cycles/s   deck %ld of %ld cycles, about %.0f s left   %s", cycle_now,
-               rate, deck_done, s.deck_cycles, left, last ? "\n" : "");
+  std::fprintf(stderr, "\r  cycle %ld   %.0f cycles/s   deck %ld of %ld cycles, about %.0f s left   ", cycle_now,
+               rate, deck_done, s.deck_cycles, left);
   std::fflush(stderr);
+  s.progress_shown = true;
 }
 
 void do_cycle(S& s, const Command& c) {
@@ -189,19 +195,14 @@ void do_cycle(S& s, const Command& c) {
   }
   long n = c.integer(0);
   auto t0 = Clock::now();
-  auto last_print = t0;
-  bool printed = false;
   const long start_cycle = e.cycle_count(), deck_before = s.cycles_done;
   dem::Engine::Progress progress;
   if (s.opt.progress && !s.opt.quiet) {
     progress = [&](const dem::Measurement& m) {
       auto now = Clock::now();
-      if (now - last_print < std::chrono::milliseconds(250)) return;
-      last_print = now;
-      printed = true;
-      double secs = std::chrono::duration<double>(now - t0).count();
-      long inside = m.cycle - start_cycle;
-      print_progress(s, m.cycle, deck_before + inside, secs > 0 ? static_cast<double>(inside) / secs : 0, false);
+      if (now - s.started < std::chrono::seconds(1) || now - s.last_progress < std::chrono::milliseconds(250)) return;
+      s.last_progress = now;
+      print_progress(s, m.cycle, deck_before + (m.cycle - start_cycle));
     };
   }
   if (s.paraview_every > 0 && e.cycle_count() == 0) s.snapshot();
@@ -218,7 +219,6 @@ void do_cycle(S& s, const Command& c) {
     if (s.paraview_every > 0 && now % s.paraview_every == 0) s.snapshot();
   }
   double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (printed) print_progress(s, e.cycle_count(), s.cycles_done, static_cast<double>(n) / secs, true);
   s.log->line(fmt::format("{:>5}: {:<28} cycles {:>7} to {:>7}  {:8.3f} s  {:10.1f} cycles/s", c.line, c.source,
                           e.cycle_count() - n, e.cycle_count(), secs, secs > 0 ? static_cast<double>(n) / secs : 0.0));
 }
@@ -361,6 +361,10 @@ const dem::Engine* Interpreter::engine() const { return s_->engine ? &*s_->engin
 
 RunSummary Interpreter::run() {
   S& s = *s_;
+  auto end_progress = [&s] {
+    if (s.progress_shown) std::fputc('\n', stderr);
+    s.progress_shown = false;
+  };
   s.started = Clock::now();
   s.out = std::make_unique<TextFile>(s.path(".out"));
   s.log = std::make_unique<TextFile>(s.path(".log"));
@@ -382,14 +386,17 @@ RunSummary Interpreter::run() {
       if (what.find("cycle") == std::string::npos) what += fmt::format(" (cycle {})", e.cycle());
       std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, c.source, what);
       s.log->line("error: " + msg);
+      end_progress();
       throw std::runtime_error(msg);
     } catch (const std::exception& e) {
       std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, c.source, e.what());
       s.log->line("error: " + msg);
+      end_progress();
       throw std::runtime_error(msg);
     }
     if (s.stopped) break;
   }
+  end_progress();
   RunSummary r;
   if (s.engine) {
     s.csv_row(0);
