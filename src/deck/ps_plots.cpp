@@ -21,6 +21,15 @@ bool has(const PlotPage& p, const char* item) {
   return std::find(p.items.begin(), p.items.end(), item) != p.items.end();
 }
 
+// Scale of arrows and arcs: the 95th percentile, so that one rattler does not flatten the rest.
+double p95(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::size_t k = (v.size() * 95) / 100;
+  if (k >= v.size()) k = v.size() - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
 void arrow(cairo_t* cr, double x, double y, double dx, double dy) {
   double len = std::hypot(dx, dy);
   if (len < 1e-9) return;
@@ -56,14 +65,23 @@ void draw_page(cairo_t* cr, const PlotPage& p) {
   cairo_move_to(cr, kMargin, kMargin + 16);
   cairo_show_text(cr, fmt::format("PLOT {}   x-y view, cell {:.4g} x {:.4g}", items, p.lx, p.ly).c_str());
 
-  double rmean = 0, vmax = 0, dmax = 0, fmax = 0;
+  double rmean = 0, fmax = 0;
+  std::vector<double> vs, ds, rs;
   for (const auto& d : p.disks) {
     rmean += d.r / static_cast<double>(p.disks.size());
-    vmax = std::max(vmax, std::hypot(d.vx, d.vy));
-    dmax = std::max(dmax, std::hypot(d.dx, d.dy));
+    vs.push_back(std::hypot(d.vx, d.vy));
+    ds.push_back(std::hypot(d.dx, d.dy));
+    rs.push_back(std::abs(d.rot_deg));
   }
+  const double vmax = p95(vs), dmax = p95(ds), rot_scale = p95(rs);
+  // arrows longer than 3 mean radii are drawn at that length
+  auto clamp_arrow = [&](double x, double y, double dx, double dy) {
+    double len = std::hypot(dx, dy), cap = 3 * scale * rmean;
+    if (len > cap) dx *= cap / len, dy *= cap / len;
+    arrow(cr, x, y, dx, dy);
+  };
   for (const auto& f : p.forces) fmax = std::max(fmax, f.fn);
-  std::string legend;
+  std::vector<std::string> legend;
 
   cairo_save(cr);
   cairo_rectangle(cr, X(0), Y(ly), scale * lx, scale * ly);
@@ -100,34 +118,32 @@ void draw_page(cairo_t* cr, const PlotPage& p) {
       cairo_line_to(cr, X(f.x2), Y(f.y2));
       cairo_stroke(cr);
     }
-    legend += fmt::format("forces: line width 4.3 pt = {:.4g}   ", fmax);
+    legend.push_back(fmt::format("forces: line width 4.3 pt = {:.4g}", fmax));
   }
   cairo_set_line_width(cr, 0.8);
   if (has(p, "VELOCITY") && vmax > 0) {
     cairo_set_source_rgb(cr, 0, 0, 0.8);
     double k = scale * rmean / vmax;
-    for (const auto& d : p.disks) arrow(cr, X(d.x), Y(d.y), k * d.vx, -k * d.vy);
-    legend += fmt::format("velocity: mean radius = {:.4g}   ", vmax);
+    for (const auto& d : p.disks) clamp_arrow(X(d.x), Y(d.y), k * d.vx, -k * d.vy);
+    legend.push_back(fmt::format("velocity: mean radius = {:.4g} (95th percentile)", vmax));
   }
   if (has(p, "RDISP") && dmax > 0) {
     cairo_set_source_rgb(cr, 0, 0.5, 0);
     double k = scale * rmean / dmax;
-    for (const auto& d : p.disks) arrow(cr, X(d.x), Y(d.y), k * d.dx, -k * d.dy);
-    legend += fmt::format("displacement: mean radius = {:.4g}   ", dmax);
+    for (const auto& d : p.disks) clamp_arrow(X(d.x), Y(d.y), k * d.dx, -k * d.dy);
+    legend.push_back(fmt::format("displacement: mean radius = {:.4g} (95th percentile)", dmax));
   }
   if (has(p, "ROTATION")) {
     cairo_set_source_rgb(cr, 0.6, 0, 0.6);
-    double rmax = 0;
-    for (const auto& d : p.disks) rmax = std::max(rmax, std::abs(d.rot_deg));
-    for (const auto& d : p.disks) {  // arc swept by the z rotation, full circle = largest rotation
-      if (rmax <= 0) break;
-      double a = 2 * std::numbers::pi * d.rot_deg / rmax;
+    for (const auto& d : p.disks) {  // arc swept by the z rotation, full circle = the 95th percentile
+      if (rot_scale <= 0) break;
+      double a = 2 * std::numbers::pi * std::clamp(d.rot_deg / rot_scale, -1.0, 1.0);
       cairo_new_path(cr);
       if (a >= 0) cairo_arc_negative(cr, X(d.x), Y(d.y), 0.6 * scale * d.r, 0, -a);
       else cairo_arc(cr, X(d.x), Y(d.y), 0.6 * scale * d.r, 0, -a);
       cairo_stroke(cr);
     }
-    legend += fmt::format("rotation about z: full circle = {:.4g} deg", rmax);
+    legend.push_back(fmt::format("rotation about z: full circle = {:.4g} deg (95th percentile)", rot_scale));
   }
   cairo_restore(cr);
   if (has(p, "BOUND")) {
@@ -138,8 +154,10 @@ void draw_page(cairo_t* cr, const PlotPage& p) {
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 9);
-  cairo_move_to(cr, kMargin, kMargin + 32);
-  cairo_show_text(cr, legend.c_str());
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    cairo_move_to(cr, kMargin, kMargin + 32 + 12 * static_cast<double>(k));
+    cairo_show_text(cr, legend[k].c_str());
+  }
 }
 
 void check(cairo_surface_t* s, const std::string& path) {
