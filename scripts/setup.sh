@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev libfmt-dev libeigen3-dev nlohmann-json3-dev libnlopt-cxx-dev libnlopt-dev
-  libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang
+  libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang libclang-rt-14-dev
   python3-vtk9
 )
 missing=()

@@ -12,4 +12,6 @@ echo "== benchmarks, once each on a small size (release) =="
 for b in build/release/bench/*; do
   [ -x "$b" ] && "$b" --benchmark_min_time=0.01 --benchmark_filter='/512$|Small' > /dev/null
 done
+echo "== deck-parser fuzzing (libFuzzer, bounded) =="
+./fuzz/run_deck_fuzz.sh 30
 echo "all tests passed"
