@@ -50,10 +50,13 @@ Curve test_curve(const deck::Series& s, long start, const std::string& source) {
 }
 
 Curve slice(const Curve& c, long start, long end) {
+  return keep_rows(c, [=](long cy) { return cy >= start && (end < 0 || cy <= end); });
+}
+
+Curve keep_rows(const Curve& c, const std::function<bool(long cycle)>& keep) {
   Curve o;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    const long cy = static_cast<long>(c.cycle[k]);
-    if (cy < start || (end >= 0 && cy > end)) continue;
+    if (!keep(static_cast<long>(c.cycle[k]))) continue;
     o.cycle.push_back(c.cycle[k]);
     o.dev_strain_pct.push_back(c.dev_strain_pct[k]);
     o.axial_strain_pct.push_back(c.axial_strain_pct[k]);

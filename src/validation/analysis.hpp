@@ -3,6 +3,7 @@
 // the engine reports them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct Curve {
 Curve test_curve(const deck::Series& s, long start, const std::string& source);
 // Rows from `start` to `end` (inclusive; end < 0: to the last row).
 Curve slice(const Curve& c, long start, long end);
+// The rows whose cycle `keep` accepts.
+Curve keep_rows(const Curve& c, const std::function<bool(long cycle)>& keep);
 
 struct Peak {
   double value = 0;

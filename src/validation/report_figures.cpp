@@ -196,7 +196,9 @@ std::vector<std::string> write_figures(const Validation& v, const std::string& f
       bool any = false;
       for (const auto& t : v.temperature) {
         const double T = t.T_C;
-        const Curve m = mean_of(v, [T, unconfined](const RunSpec& s) { return is_temperature(s, T, unconfined, false); });
+        // Rows every 10 cycles where the unconfined peak is (the first 400 test cycles), every 50 after.
+        const Curve m = keep_rows(mean_of(v, [T, unconfined](const RunSpec& s) { return is_temperature(s, T, unconfined, false); }),
+                                  [](long cy) { return cy < 5400 || cy % 50 == 0; });
         if (m.size() == 0) continue;
         any = true;
         add(f.axes(), fmt::format("{:.0f} C", T), m, &Curve::dev_strain_pct, panels[k].y);
