@@ -84,7 +84,7 @@ void fields(IO& io, S& s, F&& item) {
   for (auto& row : st.pairs)
     for (auto& q : row) {
       item(io, q.kn); item(io, q.ks);
-      for (auto* b : {&q.bn, &q.bs}) { item(io, b->e1); item(io, b->lam1); item(io, b->e2); item(io, b->lam2); }
+      for (auto* b : {&q.bn, &q.bs}) { item(io, b->E1); item(io, b->eta1); item(io, b->E2); item(io, b->eta2); }
       item(io, q.mu_p); item(io, q.mu_a); item(io, q.coh_p); item(io, q.coh_a); item(io, q.lmin);
     }
   item(io, st.damp_frac); item(io, st.damp_freq); item(io, st.damp_mass); item(io, st.damp_stiff);

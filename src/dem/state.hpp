@@ -12,15 +12,14 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/vec3.hpp"
+#include "rheology/elements.hpp"
 
 namespace asbal::dem {
 
 inline constexpr int kTypes = 5;  // size and surface types 1..5
 
 // Burgers parameters of the binder in one direction, as the deck gives them (E1 λ1 E2 λ2).
-struct Burgers {
-  double e1 = 0, lam1 = 0, e2 = 0, lam2 = 0;
-};
+using Burgers = rheology::Burgers;
 
 struct Particles {
   std::vector<Vec3> pos;             // centre, in [0, lx) × [0, ly) × [0, lz)
@@ -59,7 +58,7 @@ struct SizeType {
 
 struct SurfacePair {
   double kn = 0, ks = 0;
-  Burgers bn, bs;
+  Burgers bn{}, bs{};
   double mu_p = 0, mu_a = 0;
   double coh_p = 0, coh_a = 0, lmin = 0;
 };

@@ -8,7 +8,7 @@ namespace asbal::dem {
 
 namespace {
 
-BinderConstants as_given(const Burgers& b) { return {b.e1, b.lam1, b.e2, b.lam2}; }
+BinderConstants as_given(const Burgers& b) { return {b.E1, b.eta1, b.E2, b.eta2}; }
 
 }  // namespace
 
@@ -39,8 +39,8 @@ void Engine::Impl::prepare() {
           c.integration = st.integration;
           if (st.constants_mode == static_cast<int>(ConstantsMode::FromBinderFilm) && sp.lmin > 0) {
             const double area = binder_area(A.radius, B.radius, sp.lmin);
-            c.binder_n = from_binder_film({sp.bn.e1, sp.bn.lam1, sp.bn.e2, sp.bn.lam2}, area, sp.lmin, false);
-            c.binder_s = from_binder_film({sp.bs.e1, sp.bs.lam1, sp.bs.e2, sp.bs.lam2}, area, sp.lmin, true);
+            c.binder_n = from_binder_film(sp.bn, area, sp.lmin, false);
+            c.binder_s = from_binder_film(sp.bs, area, sp.lmin, true);
           } else {
             c.binder_n = as_given(sp.bn);
             c.binder_s = as_given(sp.bs);
