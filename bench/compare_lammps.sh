@@ -40,33 +40,42 @@ read -r KN KT GN GT DT <<<"$(awk 'BEGIN { pi = atan2(0, -1); r = 0.003; m = 2230
 
 "$ASBAL" bench --write-packing --n "$(IFS=,; echo "${NS[*]}"),$STRAIN_N" --packing-dir "$DIR" >/dev/null
 
-lammps_rate() {  # N steps -> atom-steps/s of the timed run
+# Each prints "wall-clock-rate CPU-time-rate" (atom-steps/s). The CPU-time rate divides by the CPU
+# time the run got: on a machine shared with other work it is the steadier of the two.
+lammps_rate() {  # N steps
   local n=$1 steps=$2 log="$DIR/lammps_$1.log"
   "$LMP" -nocite -screen none -log "$log" -in "$HERE/lammps/in.throughput.lmp" -var data "$DIR/packing_$n.data" \
     -var kn "$KN" -var kt "$KT" -var gn "$GN" -var gt "$GT" -var dt "$DT" \
     -var warm $((steps / 5 > 5 ? steps / 5 : 5)) -var steps "$steps" >/dev/null
-  awk -v n="$n" -v s="$steps" '/^Loop time of/ { t = $4 } END { printf "%.6g\n", n * s / t }' "$log"
+  awk -v n="$n" -v s="$steps" '/^Loop time of/ { t = $4 } /% CPU use/ { c = $1 + 0 }
+    END { printf "%.6g %.6g\n", n * s / t, n * s / (t * c / 100) }' "$log"
 }
 asbal_rate() {
   local n=$1 steps=$2
   "$ASBAL" bench --n "$n" --mode elastic --threads 1 --cycles "$steps" --warmup $((steps / 5 > 5 ? steps / 5 : 5)) \
-    --repeats 1 --packing-dir "$DIR" | awk -v n="$n" '$1 == n { printf "%.6g\n", $6 * 1e6 }'
+    --repeats 1 --packing-dir "$DIR" | awk -v n="$n" '$1 == n { printf "%.6g %.6g\n", $6 * 1e6, $7 * 1e6 }'
 }
 
-printf '\n%8s %6s %14s %14s %8s %16s\n' N steps "LAMMPS a-s/s" "asbal a-s/s" ratio "ratio range"
+printf '\n%8s %6s %12s %12s %7s %15s | %12s %12s %7s %15s\n' N steps "LAMMPS wall" "asbal wall" ratio "range" \
+  "LAMMPS CPU" "asbal CPU" ratio "range"
 for n in "${NS[@]}"; do
   steps=$((10000000 / n)); [ $steps -ge 50 ] || steps=50
-  best_l=0; best_a=0; rmin=1e300; rmax=0
+  acc="0 0 1e300 0 0 0 1e300 0"
   for ((k = 0; k < RUNS; ++k)); do
-    l=$(lammps_rate "$n" "$steps"); a=$(asbal_rate "$n" "$steps")
-    echo "  run $((k + 1)) N=$n: LAMMPS $l, asbal $a atom-steps/s" >&2
-    read -r best_l best_a rmin rmax <<<"$(awk -v l="$l" -v a="$a" -v bl="$best_l" -v ba="$best_a" -v lo="$rmin" -v hi="$rmax" \
-      'BEGIN { r = a / l; printf "%s %s %s %s\n", (l > bl ? l : bl), (a > ba ? a : ba), (r < lo ? r : lo), (r > hi ? r : hi) }')"
+    read -r lw lc <<<"$(lammps_rate "$n" "$steps")"
+    read -r aw ac <<<"$(asbal_rate "$n" "$steps")"
+    echo "  run $((k + 1)) N=$n: LAMMPS $lw (CPU $lc), asbal $aw (CPU $ac) atom-steps/s" >&2
+    acc=$(awk -v a="$acc" -v lw="$lw" -v aw="$aw" -v lc="$lc" -v ac="$ac" 'BEGIN { split(a, v, " ");
+      rw = aw / lw; rc = ac / lc
+      printf "%s %s %s %s %s %s %s %s", (lw > v[1] ? lw : v[1]), (aw > v[2] ? aw : v[2]), (rw < v[3] ? rw : v[3]),
+        (rw > v[4] ? rw : v[4]), (lc > v[5] ? lc : v[5]), (ac > v[6] ? ac : v[6]), (rc < v[7] ? rc : v[7]), (rc > v[8] ? rc : v[8]) }')
   done
-  awk -v n="$n" -v s="$steps" -v l="$best_l" -v a="$best_a" -v lo="$rmin" -v hi="$rmax" \
-    'BEGIN { printf "%8d %6d %14.4g %14.4g %8.3f %7.3f .. %-6.3f\n", n, s, l, a, a / l, lo, hi }'
+  awk -v n="$n" -v s="$steps" -v a="$acc" 'BEGIN { split(a, v, " ");
+    printf "%8d %6d %12.4g %12.4g %7.3f %6.3f .. %-6.3f | %12.4g %12.4g %7.3f %6.3f .. %-6.3f\n", n, s,
+      v[1], v[2], v[2] / v[1], v[3], v[4], v[5], v[6], v[6] / v[5], v[7], v[8] }'
 done
-echo "(best of $RUNS alternating runs each; ratio = asbal/LAMMPS of the bests; range: the ratios of each alternating pair)"
+echo "(best of $RUNS alternating runs each, 1 thread; ratio = asbal/LAMMPS of the bests; range: the ratio of each"
+echo " alternating pair; CPU: atom-steps per CPU-second of the run)"
 
 # Pressure check: no contact damping in either code (asbal's damping sees the affine velocity of the
 # strain, LAMMPS's does not), the same strain of every edge applied over the same steps.

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -58,6 +59,14 @@ Engine bench_engine(const Packing& p, BenchMode mode, const BenchMaterial& mt) {
   return e;
 }
 
+namespace {
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
+
 double peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -74,13 +83,19 @@ BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup
   r.mode = bench_mode_name(mode);
   r.threads = threads;
   r.cycles = cycles;
+  double best_cpu = 0;
   for (int k = 0; k < std::max(1, repeats); ++k) {
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     e.cycle(cycles);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double c = cpu_seconds() - c0;
     r.seconds.push_back(s);
+    r.cpu_seconds.push_back(c);
     r.best_seconds = k == 0 ? s : std::min(r.best_seconds, s);
+    best_cpu = k == 0 ? c : std::min(best_cpu, c);
   }
+  r.particle_cycles_per_cpu_s = best_cpu > 0 ? static_cast<double>(r.n) * static_cast<double>(cycles) / best_cpu : 0;
   const Measurement m = e.measure();
   r.particle_cycles_per_s = r.best_seconds > 0 ? static_cast<double>(r.n) * static_cast<double>(cycles) / r.best_seconds : 0;
   r.contacts_per_particle = static_cast<double>(m.n_contacts) / r.n;
@@ -99,11 +114,23 @@ PackingProtocol bench_protocol(int n) {
 
 Packing bench_packing(int n, const std::string& dir, bool verbose) {
   const std::string csv = dir.empty() ? "" : fmt::format("{}/packing_{}.csv", dir, n);
-  if (!csv.empty() && std::filesystem::exists(csv)) return read_packing_csv(csv);
+  if (!csv.empty() && std::filesystem::exists(csv)) {
+    Packing p = read_packing_csv(csv);
+    double rmax = 0;
+    for (double r : p.radius) rmax = std::max(rmax, r);
+    const Packing before = p;
+    sort_spatially(p, 2 * rmax);  // already so for packings saved by this program
+    if (!(p == before)) {          // an older file: saved again in order (LAMMPS reads the same spheres)
+      write_packing_csv(p, csv);
+      write_lammps_data(p, BenchMaterial{}.density, fmt::format("{}/packing_{}.data", dir, n));
+    }
+    return p;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   Packing p;
   if (n >= kTileAbove && n % 8 == 0) {
     p = tile_packing(bench_packing(n / 8, dir, verbose), 2);
+    sort_spatially(p, 2 * p.radius.front());
   } else {
     p = build_packing(bench_protocol(n), [&](const std::string& stage, const Measurement& m) {
       if (verbose)

@@ -46,7 +46,11 @@ struct BenchResult {
   long cycles = 0;                  // per timed run
   double best_seconds = 0;          // best of the timed runs
   std::vector<double> seconds;      // every timed run
+  std::vector<double> cpu_seconds;  // process CPU time of every timed run (all threads)
   double particle_cycles_per_s = 0; // n·cycles / best_seconds
+  // n·cycles / (least CPU seconds of a run): on a machine shared with other work, the rate of the CPU
+  // time the run actually got (equals the wall-clock rate on an idle machine with one thread).
+  double particle_cycles_per_cpu_s = 0;
   double contacts_per_particle = 0; // contacts in the list (Type I and II) / n, after the runs
   double coordination = 0;          // 2·force-carrying contacts / n
   double solid_fraction = 0;

@@ -110,7 +110,31 @@ Packing build_packing(const PackingProtocol& q, const PackingProgress& progress)
   e.set_grid(0, 0, 0, 0, 0, 0);
   if (q.relaxation_cycles > 0)
     e.cycle(q.relaxation_cycles, {}, report("relaxation"), std::max(1L, q.relaxation_cycles / 5));
-  return packing_of(e);
+  Packing p = packing_of(e);
+  sort_spatially(p, 2 * q.radius);
+  return p;
+}
+
+void sort_spatially(Packing& p, double box) {
+  std::array<int, 3> n{};
+  for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(p.cell[k] / box));
+  auto key = [&](const Vec3& x) {
+    long id = 0;
+    for (int k = 2; k >= 0; --k) id = id * n[k] + std::clamp(static_cast<int>(x[k] / p.cell[k] * n[k]), 0, n[k] - 1);
+    return id;
+  };
+  std::vector<std::pair<long, int>> order(p.pos.size());
+  for (int i = 0; i < p.size(); ++i) order[i] = {key(p.pos[i]), i};
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Packing q;
+  q.cell = p.cell;
+  q.pos.reserve(p.pos.size());
+  q.radius.reserve(p.radius.size());
+  for (const auto& [k, i] : order) {
+    q.pos.push_back(p.pos[i]);
+    q.radius.push_back(p.radius[i]);
+  }
+  p = std::move(q);
 }
 
 Packing tile_packing(const Packing& p, int k) {

@@ -46,13 +46,18 @@ struct Packing {
   bool operator==(const Packing&) const = default;
 };
 
+// Reorders the spheres by box of a grid of boxes about `box` wide (z, then y, then x; stable), so that
+// spheres close in space are close in memory. The engine's contact order follows particle order.
+void sort_spatially(Packing& p, double box);
+
 // k×k×k periodic copies of p in a cell k times larger (sphere i of copy (cx, cy, cz) is number
 // ((cz·k + cy)·k + cx)·n + i).
 Packing tile_packing(const Packing& p, int k);
 
 using PackingProgress = std::function<void(const std::string& stage, const Measurement&)>;
 
-// Runs the protocol; the result depends on the protocol fields (threads excepted) only.
+// Runs the protocol; the result depends on the protocol fields (threads excepted) only. The spheres
+// come sorted spatially (sort_spatially with boxes one diameter wide).
 Packing build_packing(const PackingProtocol& proto, const PackingProgress& progress = {});
 
 // The packing as it stands in an engine (positions and radii).
