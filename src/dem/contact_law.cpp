@@ -48,7 +48,11 @@ HertzStar hertz_star(const HertzConstants& h) {
 // element is driven by minus the relative velocity.
 void binder_normal(const PairConstants& c, double dt, double vn, ContactState& s) {
   const BinderConstants& b = c.binder_n;
-  if (!b.active()) return;
+  if (!b.active()) {  // no binder (or removed by a later NORMAL): nothing stored carries on
+    s.fn_bind = 0;
+    s.uk_n = 0;
+    return;
+  }
   const bool cached = c.prepared.dt == dt && c.prepared.n == b;
   if (c.integration == BinderIntegration::Exact) {
     rheology::BurgersState st{s.fn_bind, s.uk_n};
@@ -67,7 +71,11 @@ void binder_normal(const PairConstants& c, double dt, double vn, ContactState& s
 // Componentwise: the element is linear, so each Cartesian component evolves on its own.
 void binder_shear(const PairConstants& c, double dt, const Vec3& vt, ContactState& s) {
   const BinderConstants& b = c.binder_s;
-  if (!b.active()) return;
+  if (!b.active()) {
+    s.fs_bind.setZero();
+    s.uk_s.setZero();
+    return;
+  }
   const bool cached = c.prepared.dt == dt && c.prepared.s == b;
   if (c.integration == BinderIntegration::Exact) {
     auto step = [&](const rheology::BurgersPropagator& p) {
