@@ -10,7 +10,7 @@ for flavour in release debug; do
 done
 echo "== benchmarks, once each on a small size (release) =="
 for b in build/release/bench/*; do
-  if [ -x "$b" ]; then "$b" --benchmark_min_time=0.01 --benchmark_filter='/512$|Small' > /dev/null; fi
+  if [ -f "$b" ] && [ -x "$b" ]; then "$b" --benchmark_min_time=0.01 --benchmark_filter='/512$|Small' > /dev/null; fi
 done
 echo "== deck-parser fuzzing (libFuzzer, bounded) =="
 ./fuzz/run_deck_fuzz.sh 30
