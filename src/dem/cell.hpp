@@ -12,18 +12,26 @@ struct CellGeom {
   Vec3 L = Vec3::Ones();
   double step = 0;  // x-offset of the image across the y boundary
 
-  // Nearest image of the separation d = xb − xa.
+  // Nearest image of the separation d = xb − xa. Components within a quarter period skip the
+  // division: there floor(d/L + 0.5) is 0 whatever the rounding, so the result is the same.
   Vec3 min_image(Vec3 d) const {
-    const double ky = std::floor(d.y() / L.y() + 0.5);
-    d.y() -= ky * L.y();
-    d.x() -= ky * step;
-    d.x() -= std::floor(d.x() / L.x() + 0.5) * L.x();
-    d.z() -= std::floor(d.z() / L.z() + 0.5) * L.z();
+    if (!(std::abs(d.y()) < 0.25 * L.y())) {
+      const double ky = std::floor(d.y() / L.y() + 0.5);
+      d.y() -= ky * L.y();
+      d.x() -= ky * step;
+    }
+    if (!(std::abs(d.x()) < 0.25 * L.x())) d.x() -= std::floor(d.x() / L.x() + 0.5) * L.x();
+    if (!(std::abs(d.z()) < 0.25 * L.z())) d.z() -= std::floor(d.z() / L.z() + 0.5) * L.z();
     return d;
   }
 
-  // Bring a point into [0, L) (edges tolerated within rounding).
+  // Bring a point into [0, L) (edges tolerated within rounding). Points well inside are left alone
+  // (floor(x/L) is 0 there whatever the rounding).
   void wrap(Vec3& x) const {
+    constexpr double inside = 1 - 0x1.0p-50;
+    if (x.y() >= 0 && x.y() <= inside * L.y() && x.x() >= 0 && x.x() <= inside * L.x() && x.z() >= 0 &&
+        x.z() <= inside * L.z())
+      return;
     const double ky = std::floor(x.y() / L.y());
     if (ky != 0) {
       x.y() -= ky * L.y();

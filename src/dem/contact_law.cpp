@@ -126,9 +126,10 @@ ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, dou
 
   if (s.last_normal != n && s.last_normal.squaredNorm() > 0) {
     const NormalRotation rot(s.last_normal, n);
-    rot.apply(s.fs_agg);
-    rot.apply(s.fs_bind);
-    rot.apply(s.uk_s);
+    const Vec3 zero = Vec3::Zero();  // zero vectors (no binder, no shear yet) stay zero
+    if (s.fs_agg != zero) rot.apply(s.fs_agg);
+    if (s.fs_bind != zero) rot.apply(s.fs_bind);
+    if (s.uk_s != zero) rot.apply(s.uk_s);
   }
   s.last_normal = n;
   const ContactType prev = s.last_type;

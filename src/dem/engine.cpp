@@ -291,6 +291,7 @@ void Engine::restore(const EngineState& st) {
   if (st.set.law_name != impl_->law->name()) impl_->law = make_contact_law(st.set.law_name);
   impl_->s = st;
   impl_->neighbours_valid = false;
+  impl_->incidence_valid = false;
 }
 
 }  // namespace asbal::dem

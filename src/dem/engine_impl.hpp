@@ -21,6 +21,11 @@ struct Engine::Impl {
   BinGrid grid;
   PairList pairs;
   Contacts next;  // scratch for the contact merge
+  std::vector<PairList> parts;  // per-thread scratch of update_contacts
+  // Contacts of each particle in ascending contact order (CSR; entry 2k for side a, 2k+1 for b):
+  // the per-particle sums run in parallel and add in the order of a serial loop over the contacts.
+  std::vector<int> incidence_start, incidence;
+  bool incidence_valid = false;
 
   // Verlet list: every pair within contact range + skin at the last build. Valid while twice the
   // summed largest step of any particle plus the cell strain times the range stays below the skin;
@@ -44,6 +49,7 @@ struct Engine::Impl {
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
   void update_contacts();            // forces.cpp: detection and merge (states kept)
   void build_neighbours();           // forces.cpp
+  void build_incidence();            // forces.cpp
   void compute_forces(double dt);    // forces.cpp: law, damping, sums to particles, stress
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards
   void servo(const ServoTargets& t); // servo.cpp

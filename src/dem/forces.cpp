@@ -66,30 +66,43 @@ void Engine::Impl::update_contacts() {
   const Particles& p = s.p;
   const int nn = static_cast<int>(neighbours.size());
   const int nt = std::max(1, threads);
-  std::vector<PairList> part(nt);
+  parts.resize(nt);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const int T = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long>(nn) * t / T);
     const int hi = static_cast<int>(static_cast<long>(nn) * (t + 1) / T);
-    PairList& mine = part[t];
+    PairList& mine = parts[t];
+    mine.a.clear();
+    mine.b.clear();
+    const int* na = neighbours.a.data();
+    const int* nb = neighbours.b.data();
+    const Vec3* pos = p.pos.data();
+    const double* rad = p.radius.data();
+    const std::int8_t* st = p.surf_type.data();
     for (int k = lo; k < hi; ++k) {
-      const int a = neighbours.a[k], b = neighbours.b[k];
-      const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
-      if (within_contact_range(d.norm(), p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1])) {
+      const int a = na[k], b = nb[k];
+      const Vec3 d = g.min_image(pos[b] - pos[a]);
+      if (within_contact_range(d.norm(), rad[a], rad[b], lmin[st[a] - 1][st[b] - 1])) {
         mine.a.push_back(a);
         mine.b.push_back(b);
       }
     }
   }
-  pairs.a.clear();
-  pairs.b.clear();
-  for (const PairList& q : part) {
-    pairs.a.insert(pairs.a.end(), q.a.begin(), q.a.end());
-    pairs.b.insert(pairs.b.end(), q.b.begin(), q.b.end());
-  }
   const Contacts& old = s.c;
+  if (nt == 1) {
+    if (parts[0].a == old.a && parts[0].b == old.b && incidence_valid) return;  // same contacts: states stay
+    std::swap(pairs, parts[0]);
+  } else {
+    pairs.a.clear();
+    pairs.b.clear();
+    for (const PairList& q : parts) {
+      pairs.a.insert(pairs.a.end(), q.a.begin(), q.a.end());
+      pairs.b.insert(pairs.b.end(), q.b.begin(), q.b.end());
+    }
+    if (pairs.a == old.a && pairs.b == old.b && incidence_valid) return;
+  }
   resize_contacts(next, pairs.size());
   std::size_t j = 0;
   const std::size_t nold = old.a.size();
@@ -102,6 +115,25 @@ void Engine::Impl::update_contacts() {
     next.state[i] = kept ? old.state[j] : ContactState{};
   }
   std::swap(s.c, next);
+  build_incidence();
+}
+
+void Engine::Impl::build_incidence() {
+  const Contacts& c = s.c;
+  const int np = s.p.size(), nc = c.size();
+  incidence_start.assign(np + 1, 0);
+  for (int k = 0; k < nc; ++k) {
+    ++incidence_start[c.a[k] + 1];
+    ++incidence_start[c.b[k] + 1];
+  }
+  for (int i = 0; i < np; ++i) incidence_start[i + 1] += incidence_start[i];
+  incidence.resize(2 * static_cast<std::size_t>(nc));
+  std::vector<int> fill(incidence_start.begin(), incidence_start.end() - 1);
+  for (int k = 0; k < nc; ++k) {  // ascending k: each particle's list is in contact order
+    incidence[fill[c.a[k]]++] = 2 * k;
+    incidence[fill[c.b[k]]++] = 2 * k + 1;
+  }
+  incidence_valid = true;
 }
 
 void Engine::Impl::compute_forces(double dt) {
@@ -169,24 +201,43 @@ void Engine::Impl::compute_forces(double dt) {
   }
 
   const int np = p.size();
-  std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
-  std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+  if (!incidence_valid || static_cast<int>(incidence_start.size()) != np + 1) build_incidence();
+  {
+    const int* start = incidence_start.data();
+    const int* inc = incidence.data();
+    const Vec3* fb = c.force_on_b.data();
+    const Vec3* ta = c.torque_a.data();
+    const Vec3* tb = c.torque_b.data();
+    Vec3* force = p.force.data();
+    Vec3* torque = p.torque.data();
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int i = 0; i < np; ++i) {  // the additions of a serial loop over the contacts, in its order
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (int q = start[i]; q < start[i + 1]; ++q) {
+        const int e = inc[q], k = e >> 1;
+        const bool on_b = e & 1;
+        f += (on_b ? 1.0 : -1.0) * fb[k];  // ±1·x and f + (−x) are exact: the same as f − x
+        t += (on_b ? tb : ta)[k];
+      }
+      force[i] = f;
+      torque[i] = t;
+    }
+  }
   double sum[3][3] = {};
-  for (int k = 0; k < nc; ++k) {  // fixed order: the sums do not depend on the threads
-    const int a = c.a[k], b = c.b[k];
-    const Vec3& f = c.force_on_b[k];
-    p.force[a] -= f;
-    p.force[b] += f;
-    p.torque[a] += c.torque_a[k];
-    p.torque[b] += c.torque_b[k];
-    const Vec3 arm = (p.radius[a] + p.radius[b]) * c.normal[k];
+  const Vec3* fb = c.force_on_b.data();
+  const Vec3* nrm = c.normal.data();
+  const int* ca = c.a.data();
+  const int* cb = c.b.data();
+  const double* rad = p.radius.data();
+  for (int k = 0; k < nc; ++k) {  // fixed order: the sum does not depend on the threads
+    const Vec3& f = fb[k];
+    const Vec3 arm = (rad[ca[k]] + rad[cb[k]]) * nrm[k];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) sum[i][j] += f[i] * arm[j];
   }
   const double vol = g.volume();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) s.stress(i, j) = -sum[i][j] / vol;
-  (void)np;
 }
 
 }  // namespace asbal::dem

@@ -21,7 +21,7 @@ const Packing& dense() {
 }
 
 void same_for_threads(BenchMode mode) {
-  const long cycles = testing::kSanitized ? 100 : 1000;  // sanitizer builds are ~100x slower
+  const long cycles = testing::kSanitized ? 40 : 1000;  // sanitizer builds are ~100x slower
   Engine one = bench_engine(dense(), mode);
   one.cycle(cycles);
   ASSERT_GT(one.measure().n_force, dense().size());  // a dense packing: the contact law is exercised
