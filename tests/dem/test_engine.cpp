@@ -13,15 +13,13 @@ namespace {
 
 using testing::kSanitized;
 
-// Example 1 of the dissertation (examples/example1_150.dat), up to its first GRID.
-Engine example1(bool particles) {
-  Engine e(200, 200, 200, 27, 152, 1);
+// The materials of Example 1 (examples/example1_150.dat) and `large`, `small` spheres of its two
+// sizes (radius 15 and 10 mm), generated in that order.
+void example1_materials(Engine& e, int large, int small) {
   e.set_radius(1, 10);
   e.set_radius(2, 15);
-  if (particles) {
-    e.generate(50, 2, 1);
-    e.generate(100, 1, 1);
-  }
+  if (large > 0) e.generate(large, 2, 1);
+  if (small > 0) e.generate(small, 1, 1);
   e.set_shear(1, 1, 1e8, {2e6, 2e5, 2e4, 2e2});
   e.set_normal(1, 1, 2e8, {2e6, 2e5, 2e4, 2e2});
   e.set_friction(1, 1, 1, 0);
@@ -30,6 +28,12 @@ Engine example1(bool particles) {
   e.set_density(1, 1000);
   e.set_density(2, 1000);
   e.set_fraction(0.05);
+}
+
+// Example 1 of the dissertation, up to its first GRID.
+Engine example1(bool particles) {
+  Engine e(200, 200, 200, 27, 152, 1);
+  example1_materials(e, particles ? 50 : 0, particles ? 100 : 0);
   return e;
 }
 
@@ -155,18 +159,7 @@ void run_sample(Engine& e, long cycles) {
 
 Engine small_sample(std::uint64_t seed) {
   Engine e(140, 140, 140, 0, 200, seed);
-  e.set_radius(1, 10);
-  e.set_radius(2, 15);
-  e.generate(20, 2, 1);
-  e.generate(100, 1, 1);
-  e.set_shear(1, 1, 1e8, {2e6, 2e5, 2e4, 2e2});
-  e.set_normal(1, 1, 2e8, {2e6, 2e5, 2e4, 2e2});
-  e.set_friction(1, 1, 1, 0);
-  e.set_cohesion(1, 1, 0, 1e5, 0.4);
-  e.set_damping(0.5, 0.25, true, false);
-  e.set_density(1, 1000);
-  e.set_density(2, 1000);
-  e.set_fraction(0.05);
+  example1_materials(e, 20, 100);
   return e;
 }
 
