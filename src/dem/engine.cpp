@@ -144,11 +144,13 @@ void Engine::set_binder_integration(BinderIntegration b) { impl_->s.set.integrat
 void Engine::set_constants_mode(ConstantsMode m) { impl_->s.set.constants_mode = static_cast<int>(m); }
 void Engine::set_binder_tension(bool on) { impl_->s.set.binder_tension = on; }
 void Engine::set_contact_law(const std::string& name) {
+  impl_->release_store();  // the built-in law and others keep different histories
   impl_->law = make_contact_law(name);
   impl_->s.set.law_name = name;
 }
 void Engine::set_contact_law(std::shared_ptr<const ContactLaw> law) {
   if (!law) throw std::invalid_argument("set_contact_law: null law");
+  impl_->release_store();
   impl_->s.set.law_name = law->name();
   impl_->law = std::move(law);
 }
@@ -159,8 +161,8 @@ void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
 double Engine::time_step() const { return impl_->dt(); }
 
 void Engine::Impl::step(double dt, const ServoTargets& targets) {
-  update_contacts();
-  compute_forces(dt);
+  update_neighbours();
+  contact_forces(dt);
   move(dt);
   for (int k = 0; k < 3; ++k) s.strain[k] += s.rate[k] * dt;
   s.applied_rate = s.rate;
@@ -214,7 +216,7 @@ double Engine::probe(ProbeComponent c, double inc, long cycles) {
   if (!(inc != 0) || cycles < 1) throw std::invalid_argument("PROBE: needs a nonzero increment and at least one cycle");
   const double dt = time_step();
   if (!(dt > 0)) throw std::runtime_error("PROBE: the time step is undefined");
-  const EngineState saved = impl_->s;
+  const EngineState saved = capture();
   EngineState& s = impl_->s;
   const Eigen::Matrix3d before = s.stress;
   std::array<double, 6> r{};
@@ -255,29 +257,13 @@ double Engine::probe(ProbeComponent c, double inc, long cycles) {
 }
 
 const Particles& Engine::particles() const { return impl_->s.p; }
-int Engine::contact_count() const { return impl_->s.c.size(); }
-
-ContactView Engine::contact(int i) const {
-  const Contacts& c = impl_->s.c;
-  if (i < 0 || i >= c.size()) throw std::out_of_range(fmt::format("contact {} does not exist", i));
-  ContactView v;
-  v.a = c.a[i];
-  v.b = c.b[i];
-  v.normal = c.normal[i];
-  v.branch = c.branch[i];
-  v.gap = c.gap[i];
-  v.fn = c.fn[i];
-  v.fs = c.fs[i];
-  v.force_on_b = c.force_on_b[i];
-  v.type = static_cast<ContactType>(c.type[i]);
-  v.sliding = c.sliding[i] != 0;
-  return v;
-}
+int Engine::contact_count() const { return impl_->contact_count(); }
+ContactView Engine::contact(int i) const { return impl_->contact(i); }
 
 std::vector<ContactView> Engine::contacts() const {
   std::vector<ContactView> v;
-  v.reserve(impl_->s.c.size());
-  for (int i = 0; i < impl_->s.c.size(); ++i) v.push_back(contact(i));
+  v.reserve(static_cast<std::size_t>(impl_->contact_count()));
+  impl_->for_each_contact([&](const ContactView& c) { v.push_back(c); });
   return v;
 }
 
@@ -285,13 +271,16 @@ Vec3 Engine::cell() const { return impl_->s.cell; }
 long Engine::cycle_count() const { return impl_->s.cycle; }
 double Engine::time() const { return impl_->s.time; }
 
-EngineState Engine::capture() const { return impl_->s; }
+EngineState Engine::capture() const {
+  EngineState st = impl_->s;
+  st.c = impl_->contact_list();
+  return st;
+}
 
 void Engine::restore(const EngineState& st) {
   if (st.set.law_name != impl_->law->name()) impl_->law = make_contact_law(st.set.law_name);
+  impl_->release_store();
   impl_->s = st;
-  impl_->neighbours_valid = false;
-  impl_->incidence_valid = false;
 }
 
 }  // namespace asbal::dem

@@ -1,14 +1,28 @@
 // The engine's private side, shared by the files that implement one step each.
 #pragma once
 
+#include <array>
+#include <climits>
 #include <memory>
 #include <vector>
 
 #include "dem/cell.hpp"
 #include "dem/contact_detection.hpp"
+#include "dem/pair_store.hpp"
 #include "dem/engine.hpp"
 
 namespace asbal::dem {
+
+// A thread's contribution to a particle whose sum another thread has begun, applied after the
+// pair loop in thread order: every particle's force adds its contacts in (a, b) order.
+struct Deferred {
+  int particle;
+  Vec3 force, torque;
+};
+
+struct PairTrouble {
+  int nan = INT_MAX, overlap = INT_MAX;  // first pair of each kind
+};
 
 struct Engine::Impl {
   EngineState s;
@@ -19,19 +33,22 @@ struct Engine::Impl {
   std::vector<PairConstants> constants;  // index pair_index(surf a, surf b, size a, size b)
   LminTable lmin{};
   BinGrid grid;
-  PairList pairs;
-  Contacts next;  // scratch for the contact merge
-  std::vector<PairList> parts;  // per-thread scratch of update_contacts
-  // Contacts of each particle in ascending contact order (CSR; entry 2k for side a, 2k+1 for b):
-  // the per-particle sums run in parallel and add in the order of a serial loop over the contacts.
-  std::vector<int> incidence_start, incidence;
-  bool incidence_valid = false;
+  PairList listed;  // scratch of the Verlet list build
+  // The Verlet list with the contacts' history. While store_current, it holds the contacts (s.c is
+  // empty); after a restore s.c holds them until the next cycle moves them into the store.
+  PairStore store;
+  bool store_current = false;
+  bool binder_active = false;  // some prepared pair type has an active binder (prepare())
+
+  std::vector<std::vector<Deferred>> deferred;
+  std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order
+  mutable std::vector<int> contact_pair, contact_first_a;  // contact i → pair, and its a (views)
+  mutable bool contact_index_valid = false;
 
   // Verlet list: every pair within contact range + skin at the last build. Valid while twice the
   // summed largest step of any particle plus the cell strain times the range stays below the skin;
-  // the contact set drawn from it is exactly the one a full search gives, so rebuilding never
-  // changes results.
-  PairList neighbours;
+  // the contacts drawn from it are exactly those a full search gives, so rebuilding never changes
+  // results.
   bool neighbours_valid = false;
   double skin = 0, list_range = 0;
   double moved_bound = 0;   // Σ over cycles of max |Δx| (fluctuating part) since the build
@@ -47,13 +64,35 @@ struct Engine::Impl {
   void prepare();                    // time_step.cpp: constants, Lmin table
   double dt() const;                 // time_step.cpp
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
-  void update_contacts();            // forces.cpp: detection and merge (states kept)
-  void build_neighbours();           // forces.cpp
-  void build_incidence();            // forces.cpp
-  void compute_forces(double dt);    // forces.cpp: law, damping, sums to particles, stress
+  void update_neighbours();          // neighbours.cpp: the Verlet list, when it is due
+  void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress
+  template <bool Generic, bool Binder, bool Damp>
+  void pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);  // forces.cpp
+  bool direct_law() const { return s.set.law_name == "asbal" && law->name() == "asbal"; }
+  // contacts.cpp: the contacts of the last cycle, from the store or the restored s.c
+  int contact_count() const;
+  ContactView contact(int i) const;
+  template <class F>
+  void for_each_contact(F&& f) const;  // f(const ContactView&) in contact order
+  ContactView store_view(int a, int k) const;
+  ContactView list_view(int i) const;
+  void index_contacts() const;       // contact_pair, contact_first_a
+  Contacts contact_list() const;     // with histories, for capture()
+  void release_store();              // s.c ← the store (before a restore-like change)
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards
   void servo(const ServoTargets& t); // servo.cpp
   void add_particle(const Vec3& x, int isize, int isurf);  // generation.cpp
 };
+
+template <class F>
+void Engine::Impl::for_each_contact(F&& f) const {
+  if (!store_current) {
+    for (int i = 0; i < s.c.size(); ++i) f(list_view(i));
+    return;
+  }
+  for (int a = 0; a < store.particles(); ++a)
+    for (int k = store.first[a]; k < store.first[a + 1]; ++k)
+      if (store.contact(k)) f(store_view(a, k));
+}
 
 }  // namespace asbal::dem

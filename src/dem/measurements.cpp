@@ -10,7 +10,6 @@ namespace asbal::dem {
 Measurement Engine::measure() const {
   const EngineState& s = impl_->s;
   const Particles& p = s.p;
-  const Contacts& c = s.c;
   Measurement m;
   m.cycle = s.cycle;
   m.time = s.time;
@@ -57,17 +56,16 @@ Measurement Engine::measure() const {
   m.max_rel_disp = disp;
   m.max_rotation_deg = rot * 180.0 / M_PI;
 
-  m.n_contacts = c.size();
-  for (int k = 0; k < c.size(); ++k) {
-    const auto type = static_cast<ContactType>(c.type[k]);
-    const bool carries = type != ContactType::None && (c.fn[k] != 0 || c.fs[k].squaredNorm() != 0);
+  impl_->for_each_contact([&](const ContactView& c) {
+    ++m.n_contacts;
+    const bool carries = c.type != ContactType::None && (c.fn != 0 || c.fs.squaredNorm() != 0);
     if (carries) ++m.n_force;
-    if (type == ContactType::TypeI) ++m.n_type1;
-    if (type == ContactType::TypeII) ++m.n_type2;
-    if (carries && c.sliding[k]) ++m.n_sliding;
-    const double rmin = std::min(p.radius[c.a[k]], p.radius[c.b[k]]);
-    m.max_overlap_ratio = std::max(m.max_overlap_ratio, -c.gap[k] / rmin);
-  }
+    if (c.type == ContactType::TypeI) ++m.n_type1;
+    if (c.type == ContactType::TypeII) ++m.n_type2;
+    if (carries && c.sliding) ++m.n_sliding;
+    const double rmin = std::min(p.radius[c.a], p.radius[c.b]);
+    m.max_overlap_ratio = std::max(m.max_overlap_ratio, -c.gap / rmin);
+  });
   m.coord = p.size() > 0 ? 2.0 * static_cast<double>(m.n_force) / p.size() : 0.0;
   m.sliding_fraction = m.n_force > 0 ? static_cast<double>(m.n_sliding) / static_cast<double>(m.n_force) : 0.0;
   return m;

@@ -12,7 +12,7 @@ namespace asbal::dem {
 
 namespace {
 
-constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '1'};
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
 
 struct Writer {
   std::vector<std::uint8_t>& out;
@@ -110,7 +110,7 @@ void particle_fields(IO& io, P& p) {
 template <class IO, class C>
 void contact_fields(IO& io, C& c) {
   io.vec(c.a); io.vec(c.b); io.vec(c.normal); io.vec(c.branch); io.vec(c.gap); io.vec(c.fn); io.vec(c.fs);
-  io.vec(c.force_on_b); io.vec(c.torque_a); io.vec(c.torque_b); io.vec(c.type); io.vec(c.sliding);
+  io.vec(c.force_on_b); io.vec(c.type); io.vec(c.sliding);
 }
 
 // The contact law's history, field by field (no padding bytes in the stream).
@@ -124,7 +124,7 @@ void history(IO& io, H& h, F&& item) {
 }  // namespace
 
 std::vector<std::uint8_t> Engine::serialize() const {
-  const EngineState& s = impl_->s;
+  const EngineState s = capture();
   std::vector<std::uint8_t> out;
   Writer w{out};
   w.raw(kMagic, sizeof kMagic);

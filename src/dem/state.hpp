@@ -35,7 +35,8 @@ struct Particles {
   int size() const { return static_cast<int>(pos.size()); }
 };
 
-// Contacts sorted by (a, b), a < b: the order is a function of the configuration only.
+// Contacts sorted by (a, b), a < b: the order is a function of the configuration only. The engine
+// keeps them in its pair store while it runs; this list is what capture() and serialize() give.
 struct Contacts {
   std::vector<int> a, b;
   std::vector<ContactState> state;
@@ -44,7 +45,6 @@ struct Contacts {
   std::vector<double> fn;            // compression positive
   std::vector<Vec3> fs;              // shear force on b
   std::vector<Vec3> force_on_b;      // total (law + stiffness damping)
-  std::vector<Vec3> torque_a, torque_b;
   std::vector<std::int8_t> type;     // ContactType
   std::vector<std::uint8_t> sliding;
   int size() const { return static_cast<int>(a.size()); }

@@ -15,6 +15,7 @@ BinderConstants as_given(const Burgers& b) { return {b.E1, b.eta1, b.E2, b.eta2}
 void Engine::Impl::prepare() {
   const Settings& st = s.set;
   constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
+  binder_active = false;
   const double step = dt();
   std::array<bool, kTypes> surf_used{}, size_used{};  // only the combinations present are prepared
   for (auto t : s.p.surf_type) surf_used[t - 1] = true;
@@ -50,6 +51,7 @@ void Engine::Impl::prepare() {
             const SizeType& b = B.hertz ? B : A;
             c.hertz = {true, a.shear_modulus, a.poisson, b.shear_modulus, b.poisson};
           }
+          binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
           if (step > 0 && surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])
             dem::prepare(c, step);
         }

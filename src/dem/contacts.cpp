@@ -1,0 +1,112 @@
+// The contacts of the last cycle as the outputs see them: from the pair store after a cycle, from
+// the contact list of a restored state before the first.
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+// The same sums the pair loop formed: fn and fs of the law's result, force_on_b with damping.
+ContactView Engine::Impl::store_view(int a, int k) const {
+  const AggregateHistory& h = store.agg[k];
+  ContactView v;
+  v.a = a;
+  v.b = store.b[k];
+  v.normal = h.normal;
+  v.branch = h.distance * h.normal;
+  v.gap = h.distance - (s.p.radius[v.a] + s.p.radius[v.b]);
+  v.type = store.type(k);
+  v.sliding = (store.flag[k] & kSliding) != 0;
+  if (!store.law_out.empty()) {
+    v.fn = store.law_out[k].fn;
+    v.fs = store.law_out[k].fs;
+    v.force_on_b = store.law_out[k].force_on_b;
+    return v;
+  }
+  const bool binder = !store.binder.empty();
+  v.fn = h.fn + (binder ? store.binder[k].fn : 0.0);
+  v.fs = h.fs + (binder ? store.binder[k].fs : Vec3(Vec3::Zero()));
+  v.force_on_b = v.fn * v.normal + v.fs;
+  if (!store.damping.empty() && v.type == ContactType::TypeI) v.force_on_b += store.damping[k];
+  return v;
+}
+
+ContactView Engine::Impl::list_view(int i) const {
+  const Contacts& c = s.c;
+  ContactView v;
+  v.a = c.a[i];
+  v.b = c.b[i];
+  v.normal = c.normal[i];
+  v.branch = c.branch[i];
+  v.gap = c.gap[i];
+  v.fn = c.fn[i];
+  v.fs = c.fs[i];
+  v.force_on_b = c.force_on_b[i];
+  v.type = static_cast<ContactType>(c.type[i]);
+  v.sliding = c.sliding[i] != 0;
+  return v;
+}
+
+void Engine::Impl::index_contacts() const {
+  if (contact_index_valid) return;
+  contact_pair.clear();
+  contact_first_a.clear();
+  for (int a = 0; a < store.particles(); ++a)
+    for (int k = store.first[a]; k < store.first[a + 1]; ++k)
+      if (store.contact(k)) {
+        contact_pair.push_back(k);
+        contact_first_a.push_back(a);
+      }
+  contact_index_valid = true;
+}
+
+int Engine::Impl::contact_count() const {
+  if (!store_current) return s.c.size();
+  index_contacts();
+  return static_cast<int>(contact_pair.size());
+}
+
+ContactView Engine::Impl::contact(int i) const {
+  if (!store_current) {
+    if (i < 0 || i >= s.c.size()) throw std::out_of_range(fmt::format("contact {} does not exist", i));
+    return list_view(i);
+  }
+  index_contacts();
+  if (i < 0 || i >= static_cast<int>(contact_pair.size()))
+    throw std::out_of_range(fmt::format("contact {} does not exist", i));
+  return store_view(contact_first_a[i], contact_pair[i]);
+}
+
+Contacts Engine::Impl::contact_list() const {
+  if (!store_current) return s.c;
+  Contacts c;
+  for_each_contact([&](const ContactView& v) {
+    c.a.push_back(v.a);
+    c.b.push_back(v.b);
+    c.normal.push_back(v.normal);
+    c.branch.push_back(v.branch);
+    c.gap.push_back(v.gap);
+    c.fn.push_back(v.fn);
+    c.fs.push_back(v.fs);
+    c.force_on_b.push_back(v.force_on_b);
+    c.type.push_back(static_cast<std::int8_t>(v.type));
+    c.sliding.push_back(v.sliding ? 1 : 0);
+  });
+  c.state.reserve(c.a.size());
+  for (int a = 0; a < store.particles(); ++a)
+    for (int k = store.first[a]; k < store.first[a + 1]; ++k)
+      if (store.contact(k)) c.state.push_back(store.state(k));
+  return c;
+}
+
+void Engine::Impl::release_store() {
+  if (store_current) s.c = contact_list();
+  store = PairStore{};
+  store_current = false;
+  neighbours_valid = false;
+  contact_index_valid = false;
+}
+
+}  // namespace asbal::dem

@@ -1,0 +1,35 @@
+// CONTACT of the flowchart, the search half: the Verlet list is rebuilt when a particle may have
+// come within contact range of one not listed with it, and the contacts' history moves over.
+#include <algorithm>
+
+#include "dem/engine_impl.hpp"
+
+namespace asbal::dem {
+
+void Engine::Impl::update_neighbours() {
+  const bool due = !store_current || !neighbours_valid || 2 * moved_bound + strain_bound * list_range >= skin;
+  if (!due) return;
+  const CellGeom g = geom();
+  const double range = contact_range(s.p, lmin);
+  double rmax = 0;
+  for (double r : s.p.radius) rmax = std::max(rmax, r);
+  // skin: a fifth of the largest radius, less if the cell is small (the range + skin must stay below L/2)
+  skin = std::min(0.2 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
+  if (!(skin > 0)) skin = 0;
+  find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin);
+  if (store_current) {
+    rebuild(store, listed, s.p.size());
+  } else {
+    rebuild(store, listed, s.p.size(), !direct_law(), s.c);
+    s.c = Contacts{};
+    store_current = true;
+  }
+  listed = PairList{};
+  list_range = range + skin;
+  neighbours_valid = true;
+  moved_bound = 0;
+  strain_bound = 0;
+  ++rebuilds;
+}
+
+}  // namespace asbal::dem

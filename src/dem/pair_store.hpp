@@ -1,0 +1,74 @@
+// The Verlet list with the contact history kept per listed pair (as LAMMPS keeps its shear history
+// per neighbour): each cycle visits every listed pair once, and a pair that comes into contact range
+// is a contact with a fresh history, one that leaves it forgets its history. Pairs are in CSR form by
+// the lower index a with b ascending, so the contacts, read in pair order, are sorted by (a, b).
+#pragma once
+
+#include <climits>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_detection.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/state.hpp"
+
+namespace asbal::dem {
+
+// What a listed pair was at its last visit: flag = kInRange | ContactType | kSliding.
+inline constexpr std::uint8_t kInRange = 4, kSliding = 8, kTypeMask = 3;
+
+// The aggregate part of ContactState, and the contact's geometry of the last update.
+struct AggregateHistory {
+  double fn = 0;                     // ContactState::fn_agg
+  Vec3 fs = Vec3::Zero();            // ContactState::fs_agg
+  Vec3 normal = Vec3::Zero();        // ContactState::last_normal, and the output normal
+  double distance = 0;               // centre distance D of the last update (output gap and branch)
+};
+
+// What a law other than the built-in one returned for a pair (the built-in law's is its history).
+struct LawOutput {
+  double fn = 0;
+  Vec3 fs = Vec3::Zero(), force_on_b = Vec3::Zero();
+};
+
+// The binder part of ContactState (kept only while some pair type has an active binder).
+struct BinderHistory {
+  double fn = 0, uk_n = 0;
+  Vec3 fs = Vec3::Zero(), uk_s = Vec3::Zero();
+};
+
+struct PairStore {
+  std::vector<int> first;            // pairs of particle a are [first[a], first[a + 1])
+  std::vector<int> b;
+  std::vector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
+  std::vector<AggregateHistory> agg;
+  std::vector<BinderHistory> binder; // empty, or one per pair
+  std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I contact
+  std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
+  // A contact law other than the built-in one keeps its whole state and its result per pair.
+  std::vector<ContactState> law_state;
+  std::vector<LawOutput> law_out;
+
+  int size() const { return static_cast<int>(b.size()); }
+  int particles() const { return first.empty() ? 0 : static_cast<int>(first.size()) - 1; }
+  bool contact(int k) const { return flag[k] & kInRange; }
+  ContactType type(int k) const { return static_cast<ContactType>(flag[k] & kTypeMask); }
+
+  // The history a pair's contact law continues from (a fresh one if the pair was no contact, or of
+  // type None under the built-in law, which has cleared it); set_state stores all but the normal
+  // and the type, which the pair loop writes.
+  ContactState state(int k) const;
+  void set_state(int k, const ContactState& s);
+};
+
+// The new list `pairs` (sorted by (a, b)) for np particles, keeping the history of the contacts of
+// the store that are listed again.
+void rebuild(PairStore& store, const PairList& pairs, int np);
+// The same from the contact list of a restored state (generic: the law is not the built-in one).
+void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old);
+
+// Make the binder history or the damping record present (zero) or absent.
+void set_binder_history(PairStore& store, bool on);
+void set_damping_record(PairStore& store, bool on);
+
+}  // namespace asbal::dem
