@@ -22,19 +22,19 @@ struct NormalRotation {
   Vec3 b;
   bool flipped;  // a ≈ −b: no unique rotation; project instead
 
-  NormalRotation(const Vec3& a, const Vec3& b_) : c(a.dot(b_)), k(a.cross(b_)), inv(0), b(b_), flipped(1 + c < 1e-12) {
+  NormalRotation(const Vec3& a, const Vec3& b_) : c(dot3(a, b_)), k(a.cross(b_)), inv(0), b(b_), flipped(1 + c < 1e-12) {
     if (!flipped) inv = 1 / (1 + c);
   }
   void apply(Vec3& v) const {
     if (flipped) {
-      const double m = v.norm();
-      v -= v.dot(b) * b;
-      const double m2 = v.norm();
+      const double m = std::sqrt(dot3(v, v));
+      v -= dot3(v, b) * b;
+      const double m2 = std::sqrt(dot3(v, v));
       v = m2 > 0 ? Vec3(v * (m / m2)) : Vec3(Vec3::Zero());
       return;
     }
-    v = c * v + k.cross(v) + (k.dot(v) * inv) * k;
-    v -= v.dot(b) * b;  // round-off only
+    v = c * v + k.cross(v) + (dot3(k, v) * inv) * k;
+    v -= dot3(v, b) * b;  // round-off only
   }
 };
 
@@ -110,10 +110,20 @@ inline void clear_forces(ContactState& s) {
 
 }  // namespace law_detail
 
+// What the law decides for a contact; the caller turns it into forces and moments.
+struct LawForces {
+  ContactType type = ContactType::None;
+  double fn = 0;           // total normal force, compression positive
+  Vec3 fs = Vec3::Zero();  // total shear force on b
+  bool sliding = false;
+};
+
+// The law for relative velocity v_rel = vn·n + vt (vt tangent), as asbal_update() states it.
 template <bool Binder>
-inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept {
+inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& vt, const PairConstants& c, double dt,
+                              ContactState& s) noexcept {
   using namespace law_detail;
-  ContactResult r;
+  LawForces r;
   if (g.gap > c.lmin) {
     s = ContactState{};
     return r;
@@ -121,19 +131,18 @@ inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c,
   r.type = g.gap <= 0 ? ContactType::TypeI : ContactType::TypeII;
   const Vec3& n = g.normal;
 
-  if (s.last_normal != n && s.last_normal.squaredNorm() > 0) {
+  if (s.last_normal != n && s.last_type != ContactType::None) {
     const NormalRotation rot(s.last_normal, n);
     const Vec3 zero = Vec3::Zero();  // zero vectors (no binder, no shear yet) stay zero
     if (s.fs_agg != zero) rot.apply(s.fs_agg);
-    if (s.fs_bind != zero) rot.apply(s.fs_bind);
-    if (s.uk_s != zero) rot.apply(s.uk_s);
+    if constexpr (Binder) {
+      if (s.fs_bind != zero) rot.apply(s.fs_bind);
+      if (s.uk_s != zero) rot.apply(s.uk_s);
+    }
   }
   s.last_normal = n;
   const ContactType prev = s.last_type;
   s.last_type = r.type;
-
-  const double vn = g.rel_velocity.dot(n);
-  const Vec3 vt = g.rel_velocity - vn * n;
 
   // Aggregate spring: Type I only (the aggregates do not touch in Type II, so its forces are dropped).
   if (r.type == ContactType::TypeI) {
@@ -161,17 +170,17 @@ inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c,
   if constexpr (Binder) {
     binder_normal(c, dt, vn, s);
     binder_shear(c, dt, vt, s);
+    r.fn = s.fn_agg + s.fn_bind;
+  } else {
+    r.fn = s.fn_agg;
   }
-
-  r.fn = s.fn_agg + s.fn_bind;
   if (r.fn < 0 && !c.binder_tension) {  // ASFORD: no tension; the force history restarts
     clear_forces(s);
     r.fn = 0;
     return r;
   }
 
-  Vec3 fs = s.fs_agg + s.fs_bind;
-  const bool loaded = r.fn != 0 || fs.squaredNorm() > 0;
+  Vec3 fs = Binder ? Vec3(s.fs_agg + s.fs_bind) : s.fs_agg;
   double fs_max = 0;
   if (r.type == ContactType::TypeI) {
     fs_max = (c.mu_p + c.mu_a) * r.fn;
@@ -183,25 +192,41 @@ inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c,
 
   // Sliding: the aggregate and binder shear forces are scaled by the same factor (an instantaneous
   // slip in series with both); the Kelvin displacement, behind its dashpot, cannot jump and is kept.
+  const double f2 = dot3(fs, fs);
   if (!(fs_max > 0)) {
-    r.sliding = loaded;
+    r.sliding = r.fn != 0 || f2 > 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
     fs.setZero();
-  } else {
-    const double f2 = fs.squaredNorm();
-    if (f2 > fs_max * fs_max) {
-      const double ratio = fs_max / std::sqrt(f2);
-      s.fs_agg *= ratio;
+  } else if (f2 > fs_max * fs_max) {
+    const double ratio = fs_max / std::sqrt(f2);
+    s.fs_agg *= ratio;
+    if constexpr (Binder) {
       s.fs_bind *= ratio;
       fs = s.fs_agg + s.fs_bind;
-      r.sliding = true;
+    } else {
+      fs = s.fs_agg;
     }
+    r.sliding = true;
   }
-
   r.fs = fs;
-  r.force_on_b = r.fn * n + fs;
-  const Vec3 m = fs.cross(n);
+  return r;
+}
+
+template <bool Binder>
+inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept {
+  const Vec3& n = g.normal;
+  const double vn = dot3(g.rel_velocity, n);
+  const Vec3 vt = g.rel_velocity - vn * n;
+  const LawForces f = asbal_forces<Binder>(g, vn, vt, c, dt, s);
+  ContactResult r;
+  r.type = f.type;
+  if (f.type == ContactType::None) return r;
+  r.fn = f.fn;
+  r.fs = f.fs;
+  r.sliding = f.sliding;
+  r.force_on_b = r.fn * n + r.fs;
+  const Vec3 m = r.fs.cross(n);
   r.torque_a = g.ra * m;
   r.torque_b = g.rb * m;
   return r;

@@ -10,7 +10,7 @@ namespace asbal::dem {
 
 // The same sums the pair loop formed: fn and fs of the law's result, force_on_b with damping.
 ContactView Engine::Impl::store_view(int a, int k) const {
-  const AggregateHistory& h = store.agg[k];
+  const AggregateHistory h = store.agg.get(k);
   ContactView v;
   v.a = a;
   v.b = store.b[k];
@@ -26,8 +26,8 @@ ContactView Engine::Impl::store_view(int a, int k) const {
     return v;
   }
   const bool binder = !store.binder.empty();
-  v.fn = h.fn + (binder ? store.binder[k].fn : 0.0);
-  v.fs = h.fs + (binder ? store.binder[k].fs : Vec3(Vec3::Zero()));
+  v.fn = binder ? h.fn + store.binder[k].fn : h.fn;
+  v.fs = binder ? Vec3(h.fs + store.binder[k].fs) : h.fs;
   v.force_on_b = v.fn * v.normal + v.fs;
   if (!store.damping.empty() && v.type == ContactType::TypeI) v.force_on_b += store.damping[k];
   return v;

@@ -9,16 +9,10 @@
 #include "dem/cell.hpp"
 #include "dem/contact_detection.hpp"
 #include "dem/pair_store.hpp"
+#include "dem/pair_sums.hpp"
 #include "dem/engine.hpp"
 
 namespace asbal::dem {
-
-// A thread's contribution to a particle whose sum another thread has begun, applied after the
-// pair loop in thread order: every particle's force adds its contacts in (a, b) order.
-struct Deferred {
-  int particle;
-  Vec3 force, torque;
-};
 
 struct PairTrouble {
   int nan = INT_MAX, overlap = INT_MAX;  // first pair of each kind
@@ -68,6 +62,10 @@ struct Engine::Impl {
   void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress
   template <bool Generic, bool Binder, bool Damp>
   void pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);  // forces.cpp
+  // forces_elastic.cpp: the same for the linear aggregate spring alone (no binder, Hertz or
+  // cohesion) with one set of constants, constants[elastic_pair], for every pair present
+  void elastic_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);
+  int elastic_pair = -1;  // prepare(): that pair type, or −1
   bool direct_law() const { return s.set.law_name == "asbal" && law->name() == "asbal"; }
   // contacts.cpp: the contacts of the last cycle, from the store or the restored s.c
   int contact_count() const;

@@ -17,8 +17,6 @@ namespace asbal::dem {
 
 namespace {
 
-constexpr int kBlock = 128;  // particles a per stress partial sum
-
 // Rayleigh β = 2·frac/(2π·freq), capped where explicit central differences lose stability. A mode of
 // frequency ω with stiffness-proportional damping is stable while x²(1 + 2β/Δt) ≤ 1, x = Δt·ω/2.
 // The time-step rule Δt = f·2·sqrt(m_min/k_max) with ω_max = sqrt(12·k_max/m_min) (twelve springs
@@ -40,8 +38,7 @@ template <bool Generic, bool Binder, bool Damp>
 void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  std::vector<Deferred>& later = deferred[t];
-  std::array<double, 9>* stress = stress_parts.data();
+  PairSums sums(p, st, lo, deferred[t], stress_parts.data());
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   const double limit = s.set.overlap_limit;
@@ -51,79 +48,98 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
   const double* rad = p.radius.data();
   const std::int8_t* surf = p.surf_type.data();
   const std::int8_t* size = p.size_type.data();
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
   const int* first = st.first.data();
-  const int* bfirst = st.bfirst.data();
-  double sum[9] = {};
+  const int* partner = st.b.data();
+  std::uint8_t* flag = st.flag.data();
+  AggregateArrays& agg = st.agg;
   for (int a = lo; a < hi; ++a) {
-    if (a % kBlock == 0 && a > lo) {
-      std::copy(sum, sum + 9, stress[a / kBlock - 1].begin());
-      std::fill(sum, sum + 9, 0.0);
-    }
-    const bool own = bfirst[a] >= lo;
-    Vec3 fa = force[a], ta = torque[a];
-    const Vec3 xa = pos[a];
+    sums.begin(a);
+    const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
     const double ra = rad[a];
+    const int sa = surf[a], za = size[a];
     for (int k = first[a]; k < first[a + 1]; ++k) {
-      const int b = st.b[k];
+      const int b = partner[k];
       const Vec3 d = g.min_image(pos[b] - xa);
       ContactGeometry geo;
-      geo.distance = d.norm();
+      geo.distance = std::sqrt(dot3(d, d));
       geo.ra = ra;
       geo.rb = rad[b];
-      if (!within_contact_range(geo.distance, ra, geo.rb, lmin[surf[a] - 1][surf[b] - 1])) {
-        st.flag[k] = 0;
+      const double rsum = ra + geo.rb;
+      if (!within_contact_range(geo.distance, ra, geo.rb, lmin[sa - 1][surf[b] - 1])) {
+        flag[k] = 0;
         continue;
       }
-      geo.normal = d / geo.distance;
-      geo.gap = geo.distance - (geo.ra + geo.rb);
+      const double inv = 1.0 / geo.distance;
+      geo.normal = d * inv;
+      geo.gap = geo.distance - rsum;
       const Vec3& n = geo.normal;
-      geo.rel_velocity = (vel[b] + affine_velocity(rate, d) - spin[b].cross(geo.rb * n)) -
-                         (vel[a] + spin[a].cross(geo.ra * n));
-      const PairConstants& pc = constants[pair_index(surf[a], surf[b], size[a], size[b])];
-      ContactState cs = st.state(k);
-      const ContactResult r = Generic ? law->update(geo, pc, dt, cs) : asbal_law<Binder>(geo, pc, dt, cs);
-      st.set_state(k, cs);
-      st.agg[k].normal = n;
-      st.agg[k].distance = geo.distance;
-      st.flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
-      Vec3 fb = r.force_on_b, tqa = r.torque_a, tqb = r.torque_b;
+      // v_rel = (v_b + ė·d − ω_b × R_b n) − (v_a + ω_a × R_a n)
+      const Vec3 vrel = (vel[b] - va) + affine_velocity(rate, d) - (geo.rb * spin[b] + ra * wa).cross(n);
+      const double vn = dot3(vrel, n);
+      const Vec3 vt = vrel - vn * n;
+      const PairConstants& pc = constants[pair_index(sa, surf[b], za, size[b])];
+
+      ContactState cs;
+      const std::uint8_t was = flag[k];
+      if constexpr (Generic) {
+        cs = st.state(k);
+      } else if ((was & kInRange) && (was & kTypeMask)) {
+        const AggregateHistory h = agg.get(k);
+        cs.fn_agg = h.fn;
+        cs.fs_agg = h.fs;
+        cs.last_normal = h.normal;
+        cs.last_type = static_cast<ContactType>(was & kTypeMask);
+        if constexpr (Binder) {
+          const BinderHistory& bh = st.binder[k];
+          cs.fn_bind = bh.fn;
+          cs.uk_n = bh.uk_n;
+          cs.fs_bind = bh.fs;
+          cs.uk_s = bh.uk_s;
+        }
+      }
+      LawForces r;
+      Vec3 fb, tqa, tqb, fm;  // fm: the shear force whose moment the spheres take
+      if constexpr (Generic) {
+        geo.rel_velocity = vrel;
+        const ContactResult res = law->update(geo, pc, dt, cs);
+        r = {res.type, res.fn, res.fs, res.sliding};
+        fb = res.force_on_b;
+        tqa = res.torque_a;
+        tqb = res.torque_b;
+        fm = Vec3::Zero();
+        st.set_state(k, cs);
+      } else {
+        r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs);
+        fb = r.fn * n + r.fs;
+        fm = r.fs;
+        agg.set_force(k, cs.fn_agg, cs.fs_agg);
+        if constexpr (Binder) st.binder[k] = {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s};
+      }
+      agg.set_geometry(k, n, geo.distance);
+      flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
       if (Damp && r.type == ContactType::TypeI) {
-        const double vn = geo.rel_velocity.dot(n);
-        const Vec3 vt = geo.rel_velocity - vn * n;
         const Vec3 fdt = -beta * pc.ks * vt;
-        const Vec3 extra = -beta * pc.kn * vn * n + fdt;
+        const Vec3 extra = (-beta * pc.kn * vn) * n + fdt;
         fb += extra;
-        tqa += geo.ra * fdt.cross(n);
-        tqb += geo.rb * fdt.cross(n);
+        fm += fdt;
         st.damping[k] = extra;
       }
+      if constexpr (Generic) {
+        tqa += ra * fm.cross(n);
+        tqb += geo.rb * fm.cross(n);
+      } else {
+        const Vec3 mom = fm.cross(n);
+        tqa = ra * mom;
+        tqb = geo.rb * mom;
+      }
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
-      if (-geo.gap > limit * std::min(geo.ra, geo.rb)) bad.overlap = std::min(bad.overlap, k);
-      if (!std::isfinite(fb.squaredNorm() + tqa.squaredNorm() + tqb.squaredNorm())) bad.nan = std::min(bad.nan, k);
-      const Vec3 arm = (geo.ra + geo.rb) * n;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) sum[3 * i + j] += fb[i] * arm[j];
-      if (own) {
-        fa -= fb;
-        ta += tqa;
-      } else {
-        later.push_back({a, -fb, tqa});
-      }
-      if (bfirst[b] >= lo) {
-        force[b] += fb;
-        torque[b] += tqb;
-      } else {
-        later.push_back({b, fb, tqb});
-      }
+      if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlap = std::min(bad.overlap, k);
+      if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
+      sums.add(b, fb, tqa, tqb, rsum * n);
     }
-    if (own) {
-      force[a] = fa;
-      torque[a] = ta;
-    }
+    sums.end();
   }
-  if (hi > lo) std::copy(sum, sum + 9, stress[(hi - 1) / kBlock].begin());
+  sums.finish();
 }
 
 void Engine::Impl::contact_forces(double dt) {
@@ -131,7 +147,7 @@ void Engine::Impl::contact_forces(double dt) {
   const int np = p.size();
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
-  set_binder_history(store, binder_active && !generic);
+  set_binder_history(store, binder_active && elastic_pair < 0 && !generic);
   set_damping_record(store, beta > 0);
   contact_index_valid = false;
 
@@ -162,6 +178,8 @@ void Engine::Impl::contact_forces(double dt) {
     if (generic)
       beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
                : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
+    else if (elastic_pair >= 0)
+      elastic_pair_loop(t, lo, hi, dt, beta, bad[t]);
     else if (binder_active)
       beta > 0 ? pair_loop<false, true, true>(t, lo, hi, dt, beta, bad[t])
                : pair_loop<false, true, false>(t, lo, hi, dt, beta, bad[t]);
@@ -187,7 +205,7 @@ void Engine::Impl::contact_forces(double dt) {
     const int b = store.b[k];
     const int contact = static_cast<int>(std::count_if(store.flag.begin(), store.flag.begin() + k,
                                                        [](std::uint8_t f) { return (f & kInRange) != 0; }));
-    const double gap = store.agg[k].distance - (p.radius[a] + p.radius[b]);
+    const double gap = store.agg.distance[k] - (p.radius[a] + p.radius[b]);
     const std::string what =
         nan ? fmt::format("cycle {}: contact {} (particles {} and {}): force is not finite (NaN or infinite)",
                           s.cycle + 1, contact + 1, a + 1, b + 1)

@@ -1,6 +1,6 @@
 // MOTION of the flowchart: central differences for translation and rotation (velocities at half
-// steps) with mass-proportional damping on the fluctuating velocities, then the cell follows
-// L ← L(1 + ė_ii Δt) and the particles are wrapped back into it.
+// steps) with mass-proportional damping on the fluctuating velocities; the cell follows
+// L ← L(1 + ė_ii Δt) and the particles are wrapped into the new cell as they move.
 #include <climits>
 #include <cmath>
 
@@ -18,30 +18,47 @@ void Engine::Impl::move(double dt) {
   const double lo = 1.0 - 0.5 * alpha * dt, hi = 1.0 / (1.0 + 0.5 * alpha * dt);
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
-  double step_max = 0;
+  double step2_max = 0;
+
+  // the cell after this step: the particles are wrapped into it as they move
+  CellGeom next = geom();
+  for (int k = 0; k < 3; ++k) next.L[k] *= 1.0 + rate[k] * dt;
+  next.step = s.shear_step * (1.0 + rate[0] * dt) + 2.0 * rate[3] * s.cell.y() * dt;
+  const Vec3 gravity = st.gravity;
+  const bool two_d = st.two_d;
 
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move) \
-    reduction(max : step_max)
+    reduction(max : step2_max)
   for (int i = 0; i < np; ++i) {
-    const Vec3 f = p.force[i] + p.mass[i] * st.gravity;
+    const double m = p.mass[i];
+    const Vec3 f = p.force[i] + m * gravity;
+    const Vec3& t = p.torque[i];
+    const double im = dt / m, ii = dt / p.inertia[i];
     const std::uint8_t fx = p.fixed[i];
     Vec3& v = p.vel[i];
     Vec3& w = p.spin[i];
-    for (int k = 0; k < 3; ++k) {
-      if (!(fx & (1u << k))) v[k] = (v[k] * lo + f[k] / p.mass[i] * dt) * hi;
-      if (!(fx & (1u << (k + 3)))) w[k] = (w[k] * lo + p.torque[i][k] / p.inertia[i] * dt) * hi;
+    if (fx == 0) {
+      v = (v * lo + f * im) * hi;
+      w = (w * lo + t * ii) * hi;
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        if (!(fx & (1u << k))) v[k] = (v[k] * lo + f[k] * im) * hi;
+        if (!(fx & (1u << (k + 3)))) w[k] = (w[k] * lo + t[k] * ii) * hi;
+      }
     }
-    if (st.two_d) {
+    if (two_d) {
       v.z() = 0;
       w.x() = 0;
       w.y() = 0;
     }
     const Vec3 du = v * dt, dr = w * dt;
-    if (!std::isfinite(du.squaredNorm() + dr.squaredNorm())) bad_nan = std::min(bad_nan, i);
-    const double len = du.norm();
-    step_max = std::max(step_max, len);
-    if (len > p.radius[i]) bad_move = std::min(bad_move, i);
-    p.pos[i] += du + affine_velocity(rate, p.pos[i]) * dt;
+    if (!std::isfinite(du.x() + du.y() + du.z() + dr.x() + dr.y() + dr.z())) bad_nan = std::min(bad_nan, i);
+    const double len2 = dot3(du, du);
+    step2_max = std::max(step2_max, len2);
+    if (len2 > p.radius[i] * p.radius[i]) bad_move = std::min(bad_move, i);
+    Vec3& x = p.pos[i];
+    x += du + affine_velocity(rate, x) * dt;
+    next.wrap(x);
     p.disp_since_save[i] += du;
     p.rot_since_save[i] += dr;
     p.rotation[i] += dr;
@@ -57,14 +74,10 @@ void Engine::Impl::move(double dt) {
     throw NumericalError(what, s.cycle + 1, i, -1);
   }
 
-  moved_bound += step_max;
+  moved_bound += std::sqrt(step2_max);
   strain_bound += std::max({std::abs(rate[0]), std::abs(rate[1]), std::abs(rate[2])}) * dt + 2 * std::abs(rate[3]) * dt;
-  const double ly_old = s.cell.y();
-  for (int k = 0; k < 3; ++k) s.cell[k] *= 1.0 + rate[k] * dt;
-  s.shear_step = s.shear_step * (1.0 + rate[0] * dt) + 2.0 * rate[3] * ly_old * dt;
-  const CellGeom g = geom();
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < np; ++i) g.wrap(p.pos[i]);
+  s.cell = next.L;
+  s.shear_step = next.step;
 }
 
 }  // namespace asbal::dem

@@ -10,15 +10,16 @@ ContactState PairStore::state(int k) const {
   if (!law_state.empty()) return law_state[k];
   const ContactType t = type(k);
   if (t == ContactType::None) return s;
-  s.fn_agg = agg[k].fn;
-  s.fs_agg = agg[k].fs;
+  const AggregateHistory h = agg.get(k);
+  s.fn_agg = h.fn;
+  s.fs_agg = h.fs;
   if (!binder.empty()) {
     s.fn_bind = binder[k].fn;
     s.uk_n = binder[k].uk_n;
     s.fs_bind = binder[k].fs;
     s.uk_s = binder[k].uk_s;
   }
-  s.last_normal = agg[k].normal;
+  s.last_normal = h.normal;
   s.last_type = t;
   return s;
 }
@@ -28,17 +29,17 @@ void PairStore::set_state(int k, const ContactState& s) {
     law_state[k] = s;
     return;
   }
-  agg[k].fn = s.fn_agg;
-  agg[k].fs = s.fs_agg;
+  agg.set_force(k, s.fn_agg, s.fs_agg);
   if (!binder.empty()) binder[k] = {s.fn_bind, s.uk_n, s.fs_bind, s.uk_s};
 }
 
 namespace {
 
 void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic) {
+  s.a.resize(n);
   s.b.resize(n);
   s.flag.assign(n, 0);
-  s.agg.assign(n, AggregateHistory{});
+  s.agg.assign(n);
   s.binder.assign(binder ? n : 0, BinderHistory{});
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
@@ -50,6 +51,7 @@ void shape(PairStore& s, const PairList& pairs, int np) {
   s.first.assign(np + 1, 0);
   for (int a : pairs.a) ++s.first[a + 1];
   for (int i = 0; i < np; ++i) s.first[i + 1] += s.first[i];
+  std::copy(pairs.a.begin(), pairs.a.end(), s.a.begin());
   std::copy(pairs.b.begin(), pairs.b.end(), s.b.begin());
   s.bfirst.assign(np, INT_MAX);
   for (std::size_t k = pairs.size(); k-- > 0;) s.bfirst[pairs.b[k]] = pairs.a[k];
@@ -70,7 +72,7 @@ void rebuild(PairStore& store, const PairList& pairs, int np) {
       if (j == jend) break;
       if (store.b[j] != next.b[k] || !store.contact(j)) continue;
       next.flag[k] = store.flag[j];
-      next.agg[k] = store.agg[j];
+      next.agg.set(k, store.agg.get(j));
       if (!next.binder.empty()) next.binder[k] = store.binder[j];
       if (!next.damping.empty()) next.damping[k] = store.damping[j];
       if (!next.law_state.empty()) {
@@ -98,7 +100,7 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
       const ContactState& s = old.state[j];
       const auto t = generic ? static_cast<ContactType>(old.type[j]) : s.last_type;
       store.flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(t));
-      store.agg[k].normal = s.last_normal;
+      store.agg.set_geometry(k, s.last_normal, 0.0);
       store.set_state(k, s);
     }
 }

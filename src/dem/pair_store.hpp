@@ -37,11 +37,40 @@ struct BinderHistory {
   Vec3 fs = Vec3::Zero(), uk_s = Vec3::Zero();
 };
 
+// AggregateHistory per pair, as separate arrays (the elastic pair loop reads them lane by lane).
+struct AggregateArrays {
+  std::vector<double> fn, fsx, fsy, fsz, nx, ny, nz, distance;
+
+  AggregateHistory get(int k) const {
+    return {fn[k], Vec3(fsx[k], fsy[k], fsz[k]), Vec3(nx[k], ny[k], nz[k]), distance[k]};
+  }
+  void set(int k, const AggregateHistory& h) {
+    set_force(k, h.fn, h.fs);
+    set_geometry(k, h.normal, h.distance);
+  }
+  void set_force(int k, double f, const Vec3& s) {
+    fn[k] = f;
+    fsx[k] = s.x();
+    fsy[k] = s.y();
+    fsz[k] = s.z();
+  }
+  void set_geometry(int k, const Vec3& n, double d) {
+    nx[k] = n.x();
+    ny[k] = n.y();
+    nz[k] = n.z();
+    distance[k] = d;
+  }
+  void assign(std::size_t n) {
+    for (auto* v : {&fn, &fsx, &fsy, &fsz, &nx, &ny, &nz, &distance}) v->assign(n, 0.0);
+  }
+};
+
 struct PairStore {
   std::vector<int> first;            // pairs of particle a are [first[a], first[a + 1])
+  std::vector<int> a;                // a of each pair
   std::vector<int> b;
   std::vector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
-  std::vector<AggregateHistory> agg;
+  AggregateArrays agg;
   std::vector<BinderHistory> binder; // empty, or one per pair
   std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I contact
   std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)

@@ -1,0 +1,46 @@
+// The dry-aggregate contact law over a run of consecutive listed pairs at once, written lane by
+// lane for the vector units: geometry, classification, the stored shear force's rotation, the
+// linear springs, Mohr–Coulomb and stiffness damping, exactly as asbal_forces<false> and the pair
+// loop of forces.cpp do them, with every branch taken as a selection. What needs the pairs in order
+// (the sums to particles and stress) is left to the caller.
+#pragma once
+
+#include <cstdint>
+
+namespace asbal::dem {
+
+inline constexpr int kLanes = 64;  // pairs per run
+
+struct ElasticLaneInput {
+  // the aggregate history of each pair, read and updated
+  double *fn, *fsx, *fsy, *fsz, *nx, *ny, *nz, *distance;
+  double Lx, Ly, Lz, step;                       // cell and shear step
+  double rate0, rate1, rate2, rate3x2;           // ed11 ed22 ed33 and 2·ed12 of the last motion
+  double kn, ks_dt, mu_typeI, mu_typeII, lmin, dt;
+  double beta_kn, beta_ks;                       // −β·kn, −β·ks (0 without stiffness damping)
+  bool damp;
+};
+
+struct ElasticLaneOutput {
+  // in, filled by the caller for each lane:
+  alignas(64) double last[kLanes];   // the pair's type at the last visit (ContactType; 0 if none)
+  alignas(64) double d[3][kLanes];   // x_b − x_a (before the nearest image)
+  alignas(64) double dv[3][kLanes];  // v_b − v_a
+  alignas(64) double u[3][kLanes];   // R_b ω_b + R_a ω_a
+  alignas(64) double ra[kLanes], rb[kLanes];
+  // out:
+  // (numbers as doubles: the vector units then take every lane quantity at the same width)
+  alignas(64) double flag[kLanes];   // the pair's new flag (kInRange | type | kSliding), 0 out of range
+  alignas(64) double overlap[kLanes];  // 1: overlap beyond the limit
+  alignas(64) double fb[3][kLanes];  // force on b, damping included
+  alignas(64) double ta[3][kLanes], tb[3][kLanes];
+  alignas(64) double arm[3][kLanes]; // (Ra + Rb) n
+  alignas(64) double extra[3][kLanes];  // the damping part of fb
+  alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
+};
+
+// Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as
+// Settings::overlap_limit.
+void elastic_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
+
+}  // namespace asbal::dem

@@ -1,0 +1,85 @@
+// The sums of one thread's pass over its particles a ∈ [lo, hi): each contact's force and moments
+// go to its two particles, every particle adding its contacts in (a, b) order (the order one thread
+// would use), and the stress goes to the partial sum of a's block of kBlock particles. A particle
+// whose first listed partner lies below lo has its sum begun by an earlier thread: its
+// contributions are deferred and added after the loop, in thread order.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "dem/pair_store.hpp"
+#include "dem/state.hpp"
+
+namespace asbal::dem {
+
+inline constexpr int kBlock = 128;  // particles a per stress partial sum
+
+struct Deferred {
+  int particle;
+  Vec3 force, torque;
+};
+
+class PairSums {
+ public:
+  PairSums(Particles& p, const PairStore& st, int lo, std::vector<Deferred>& later, std::array<double, 9>* stress)
+      : force_(p.force.data()), torque_(p.torque.data()), bfirst_(st.bfirst.data()), lo_(lo), later_(later),
+        stress_(stress) {}
+
+  // Particles in ascending order; those without contacts may be left out.
+  void begin(int a) {
+    if (a / kBlock != block_) {
+      if (block_ >= 0) std::copy(sum_, sum_ + 9, stress_[block_].begin());
+      std::fill(sum_, sum_ + 9, 0.0);
+      block_ = a / kBlock;
+    }
+    a_ = a;
+    own_ = bfirst_[a] >= lo_;
+    fa_ = force_[a];
+    ta_ = torque_[a];
+  }
+
+  // Force fb on b (−fb on a), moments ta on a and tb on b, stress arm from a to b.
+  void add(int b, const Vec3& fb, const Vec3& ta, const Vec3& tb, const Vec3& arm) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) sum_[3 * i + j] += fb[i] * arm[j];
+    if (own_) {
+      fa_ -= fb;
+      ta_ += ta;
+    } else {
+      later_.push_back({a_, -fb, ta});
+    }
+    if (bfirst_[b] >= lo_) {
+      force_[b] += fb;
+      torque_[b] += tb;
+    } else {
+      later_.push_back({b, fb, tb});
+    }
+  }
+
+  void end() {
+    if (own_) {
+      force_[a_] = fa_;
+      torque_[a_] = ta_;
+    }
+  }
+
+  void finish() {
+    if (block_ >= 0) std::copy(sum_, sum_ + 9, stress_[block_].begin());
+  }
+
+ private:
+  Vec3* force_;
+  Vec3* torque_;
+  const int* bfirst_;
+  int lo_;
+  std::vector<Deferred>& later_;
+  std::array<double, 9>* stress_;
+  double sum_[9] = {};
+  int a_ = 0, block_ = -1;
+  bool own_ = true;
+  Vec3 fa_ = Vec3::Zero(), ta_ = Vec3::Zero();
+};
+
+}  // namespace asbal::dem
