@@ -1,5 +1,6 @@
 // Built with -ffp-contract=off (src/CMakeLists.txt): no fused multiply-adds, so every clone
-// below rounds as the scalar law does, on any processor.
+// below rounds as the scalar law does, on any processor. Conditions are combined as 0/1 doubles and
+// every lane quantity is a double: so the vectoriser takes the whole body as selections of one width.
 #include "dem/elastic_lanes.hpp"
 
 #include <algorithm>
@@ -28,7 +29,7 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
   const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, step = in.step;
   const double kn = in.kn, ks_dt = in.ks_dt, mu1 = in.mu_typeI, mu2 = in.mu_typeII, lmin = in.lmin, dt = in.dt;
   const double bkn = in.beta_kn, bks = in.beta_ks;
-  const bool damp = in.damp;
+  const double damp = in.damp ? 1.0 : 0.0;
 
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
@@ -44,11 +45,11 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double ra = out.ra[i], rb = out.rb[i];
     const double rsum = ra + rb;
-    const bool inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb);
+    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
     const double inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
     const double gap = dist - rsum;
-    const bool none = gap > lmin, typeI = gap <= 0;
+    const double none = gap > lmin ? 1.0 : 0.0, typeI = gap <= 0 ? 1.0 : 0.0;
 
     // v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n
     const double ux = out.u[0][i], uy = out.u[1][i], uz = out.u[2][i];
@@ -64,7 +65,7 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     const double sx = FX[i], sy = FY[i], sz = FZ[i];
     const double c = ox * nx + oy * ny + oz * nz;
     const double qx = oy * nz - oz * ny, qy = oz * nx - ox * nz, qz = ox * ny - oy * nx;
-    const bool flipped = 1 + c < 1e-12;
+    const double flipped = 1 + c < 1e-12 ? 1.0 : 0.0;
     const double inv1 = 1 / (1 + c);
     const double kd = (qx * sx + qy * sy + qz * sz) * inv1;
     double rx = (c * sx + (qy * sz - qz * sy)) + kd * qx;
@@ -74,18 +75,22 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     rx -= rd * nx;
     ry -= rd * ny;
     rz -= rd * nz;
-    const double m = std::sqrt(sx * sx + sy * sy + sz * sz);
-    const double pd = sx * nx + sy * ny + sz * nz;
-    double px = sx - pd * nx, py = sy - pd * ny, pz = sz - pd * nz;
-    const double m2 = std::sqrt(px * px + py * py + pz * pz);
-    const double pq = m / m2;
-    px = m2 > 0 ? px * pq : 0.0;
-    py = m2 > 0 ? py * pq : 0.0;
-    pz = m2 > 0 ? pz * pq : 0.0;
-    const bool turn = last != 0 && (sx != 0 || sy != 0 || sz != 0) && (ox != nx || oy != ny || oz != nz);
-    double fx = turn ? (flipped ? px : rx) : sx;
-    double fy = turn ? (flipped ? py : ry) : sy;
-    double fz = turn ? (flipped ? pz : rz) : sz;
+    const double shear = (sx != 0 ? 1.0 : 0.0) + (sy != 0 ? 1.0 : 0.0) + (sz != 0 ? 1.0 : 0.0);
+    const double moved = (ox != nx ? 1.0 : 0.0) + (oy != ny ? 1.0 : 0.0) + (oz != nz ? 1.0 : 0.0);
+    const bool turn = (last != 0 ? shear * moved : 0.0) > 0;
+    // a normal reversed within one step has no unique rotation: the caller redoes the pair
+    const double redo = turn ? inr * typeI * flipped : 0.0;
+    out.redo[i] = redo;
+    out.old[0][i] = FN[i];
+    out.old[1][i] = sx;
+    out.old[2][i] = sy;
+    out.old[3][i] = sz;
+    out.old[4][i] = ox;
+    out.old[5][i] = oy;
+    out.old[6][i] = oz;
+    double fx = turn ? rx : sx;
+    double fy = turn ? ry : sy;
+    double fz = turn ? rz : sz;
     fx = last != 0 ? fx : 0.0;
     fy = last != 0 ? fy : 0.0;
     fz = last != 0 ? fz : 0.0;
@@ -95,18 +100,19 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     fx -= ks_dt * tx;
     fy -= ks_dt * ty;
     fz -= ks_dt * tz;
-    const bool pull = fn < 0;
-    fn = typeI && !pull ? fn : 0.0;
-    fx = typeI && !pull ? fx : 0.0;
-    fy = typeI && !pull ? fy : 0.0;
-    fz = typeI && !pull ? fz : 0.0;
+    const bool keep = (fn < 0 ? 0.0 : typeI) != 0;
+    fn = keep ? fn : 0.0;
+    fx = keep ? fx : 0.0;
+    fy = keep ? fy : 0.0;
+    fz = keep ? fz : 0.0;
 
     // Mohr–Coulomb
-    const double fs_max = typeI ? mu1 * fn : mu2 * fn;
+    const double fs_max = typeI != 0 ? mu1 * fn : mu2 * fn;
     const double f2 = fx * fx + fy * fy + fz * fz;
     const bool nopos = !(fs_max > 0);
-    const bool scale = !nopos && f2 > fs_max * fs_max;
-    const double sliding = nopos ? (fn != 0 || f2 > 0 ? 8.0 : 0.0) : (scale ? 8.0 : 0.0);
+    const bool scale = (nopos ? 0.0 : (f2 > fs_max * fs_max ? 1.0 : 0.0)) != 0;
+    const double loaded = (fn != 0 ? 1.0 : 0.0) + (f2 > 0 ? 1.0 : 0.0);
+    const double sliding = nopos ? (loaded > 0 ? 8.0 : 0.0) : (scale ? 8.0 : 0.0);
     const double ratio = fs_max / std::sqrt(f2);
     fx = nopos ? 0.0 : (scale ? fx * ratio : fx);
     fy = nopos ? 0.0 : (scale ? fy * ratio : fy);
@@ -120,11 +126,11 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     NY[i] = ny;
     NZ[i] = nz;
     DI[i] = dist;
-    const double type = none ? 0.0 : (typeI ? 2.0 : 1.0);
-    out.flag[i] = inr ? 4.0 + type + sliding : 0.0;
+    const double type = none != 0 ? 0.0 : (typeI != 0 ? 2.0 : 1.0);
+    out.flag[i] = inr != 0 ? 4.0 + type + sliding : 0.0;
 
     // forces, stiffness damping (Type I) and moments
-    const bool damped = damp && typeI;
+    const bool damped = damp * typeI != 0;
     const double gx = bks * tx, gy = bks * ty, gz = bks * tz;
     const double bv = bkn * vn;
     const double ex = bv * nx + gx, ey = bv * ny + gy, ez = bv * nz + gz;
@@ -145,9 +151,17 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     out.tb[0][i] = rb * cx;
     out.tb[1][i] = rb * cy;
     out.tb[2][i] = rb * cz;
-    out.arm[0][i] = rsum * nx;
-    out.arm[1][i] = rsum * ny;
-    out.arm[2][i] = rsum * nz;
+    const double ax = rsum * nx, ay = rsum * ny, az = rsum * nz;
+    const bool sum = (redo == 0.0 ? inr : 0.0) != 0;
+    out.stress[0][i] += sum ? fbx * ax : 0.0;
+    out.stress[1][i] += sum ? fbx * ay : 0.0;
+    out.stress[2][i] += sum ? fbx * az : 0.0;
+    out.stress[3][i] += sum ? fby * ax : 0.0;
+    out.stress[4][i] += sum ? fby * ay : 0.0;
+    out.stress[5][i] += sum ? fby * az : 0.0;
+    out.stress[6][i] += sum ? fbz * ax : 0.0;
+    out.stress[7][i] += sum ? fbz * ay : 0.0;
+    out.stress[8][i] += sum ? fbz * az : 0.0;
     out.overlap[i] = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
     out.check[i] = fbx + fby + fbz + tax + tay + taz;
   }

@@ -1,8 +1,8 @@
 // The dry-aggregate contact law over a run of consecutive listed pairs at once, written lane by
 // lane for the vector units: geometry, classification, the stored shear force's rotation, the
 // linear springs, Mohr–Coulomb and stiffness damping, exactly as asbal_forces<false> and the pair
-// loop of forces.cpp do them, with every branch taken as a selection. What needs the pairs in order
-// (the sums to particles and stress) is left to the caller.
+// loop of forces.cpp do them, with every branch taken as a selection. The stress is summed per lane;
+// the sums to particles, which need the pairs in order, are left to the caller.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,11 @@ struct ElasticLaneOutput {
   alignas(64) double overlap[kLanes];  // 1: overlap beyond the limit
   alignas(64) double fb[3][kLanes];  // force on b, damping included
   alignas(64) double ta[3][kLanes], tb[3][kLanes];
-  alignas(64) double arm[3][kLanes]; // (Ra + Rb) n
+  alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the law
+  alignas(64) double old[7][kLanes]; // the history before: fn, fs, normal (for a redo)
+  // in and out: the stress sums Σ f_i (Ra + Rb) n_j of each lane over the runs of a block (i j =
+  // 00 01 02 10 ...), for the pairs in range and not to be redone
+  alignas(64) double stress[9][kLanes];
   alignas(64) double extra[3][kLanes];  // the damping part of fb
   alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
 };

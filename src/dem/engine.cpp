@@ -194,6 +194,7 @@ void Engine::cycle(long n, const ServoTargets& targets, const Progress& progress
   if (changed || m.lmin != lmin_before) m.neighbours_valid = false;
   m.listed_particles = s.p.size();
   for (long i = 0; i < n; ++i) {
+    m.record = i == n - 1 || (progress && every > 0 && (s.cycle + 1) % every == 0);
     m.step(dt, targets);
     if (progress && every > 0 && s.cycle % every == 0) progress(measure());
   }

@@ -33,6 +33,9 @@ struct Engine::Impl {
   PairStore store;
   bool store_current = false;
   bool binder_active = false;  // some prepared pair type has an active binder (prepare())
+  // This cycle keeps what only the outputs read (the damping part of each contact force): the last
+  // cycle of each cycle() call and those a progress report follows.
+  bool record = true;
 
   std::vector<std::vector<Deferred>> deferred;
   std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order

@@ -122,7 +122,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
         const Vec3 extra = (-beta * pc.kn * vn) * n + fdt;
         fb += extra;
         fm += fdt;
-        st.damping[k] = extra;
+        if (record) st.damping[k] = extra;
       }
       if constexpr (Generic) {
         tqa += ra * fm.cross(n);

@@ -1,21 +1,32 @@
 // The pair loop of forces.cpp for the commonest engine, dry aggregate: the linear spring with
 // friction and no binder, Hertz or cohesion, with the same constants for every pair present. The
-// law runs over runs of consecutive pairs in the vector units (elastic_lanes), the sums in pair
-// order here; a test compares the result bitwise with the general law.
+// law runs over runs of consecutive pairs in the vector units (elastic_lanes), block by block so
+// that the lanes' stress sums do not depend on the threads; the sums to particles follow in pair
+// order. A test compares the result with the general law's.
 #include <algorithm>
 #include <cmath>
 
+#include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
 #include "dem/engine_impl.hpp"
 
 namespace asbal::dem {
 
+namespace {
+
+struct PairForce {
+  Vec3 fb, ta, tb, arm;
+};
+
+}  // namespace
+
 void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
   const PairConstants& pc = constants[elastic_pair];
-  PairSums sums(p, st, lo, deferred[t], stress_parts.data());
+  PairSums sums(p, st, lo, deferred[t], nullptr);
   const CellGeom g = geom();
+  const double* rate = s.applied_rate.data();
   ElasticLaneInput in{};
   AggregateArrays& h = st.agg;
   in.fn = h.fn.data();
@@ -30,10 +41,10 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
   in.Ly = g.L.y();
   in.Lz = g.L.z();
   in.step = g.step;
-  in.rate0 = s.applied_rate[0];
-  in.rate1 = s.applied_rate[1];
-  in.rate2 = s.applied_rate[2];
-  in.rate3x2 = 2.0 * s.applied_rate[3];
+  in.rate0 = rate[0];
+  in.rate1 = rate[1];
+  in.rate2 = rate[2];
+  in.rate3x2 = 2.0 * rate[3];
   in.kn = pc.kn;
   in.ks_dt = pc.ks * dt;
   in.mu_typeI = pc.mu_p + pc.mu_a;
@@ -43,47 +54,113 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
   in.damp = beta > 0;
   in.beta_kn = -beta * pc.kn;
   in.beta_ks = -beta * pc.ks;
+  const bool keep_damping = in.damp && record;
+
+  const double* __restrict pos = p.pos.data()->data();
+  const double* __restrict vel = p.vel.data()->data();
+  const double* __restrict spin = p.spin.data()->data();
+  const double* __restrict rad = p.radius.data();
+  const int* pa = st.a.data();
+  const int* pb = st.b.data();
+  std::uint8_t* flag = st.flag.data();
+
+  // The general law for a pair whose normal reversed (as pair_loop<false, false, Damp> does it).
+  const auto redo = [&](int i, int k, ElasticLaneOutput& out) {
+    const int a = pa[k], b = pb[k];
+    const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
+    ContactGeometry geo;
+    geo.distance = std::sqrt(dot3(d, d));
+    geo.ra = p.radius[a];
+    geo.rb = p.radius[b];
+    geo.normal = d * (1.0 / geo.distance);
+    geo.gap = geo.distance - (geo.ra + geo.rb);
+    const Vec3& n = geo.normal;
+    const Vec3 vrel = (p.vel[b] - p.vel[a]) + affine_velocity(rate, d) - (geo.rb * p.spin[b] + geo.ra * p.spin[a]).cross(n);
+    const double vn = dot3(vrel, n);
+    const Vec3 vt = vrel - vn * n;
+    ContactState cs;
+    cs.fn_agg = out.old[0][i];
+    cs.fs_agg = Vec3(out.old[1][i], out.old[2][i], out.old[3][i]);
+    cs.last_normal = Vec3(out.old[4][i], out.old[5][i], out.old[6][i]);
+    cs.last_type = static_cast<ContactType>(static_cast<int>(out.last[i]));
+    const LawForces r = asbal_forces<false>(geo, vn, vt, pc, dt, cs);
+    h.set_force(k, cs.fn_agg, cs.fs_agg);
+    h.set_geometry(k, n, geo.distance);
+    out.flag[i] = kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0);
+    PairForce f{r.fn * n + r.fs, Vec3::Zero(), Vec3::Zero(), (geo.ra + geo.rb) * n};
+    Vec3 fm = r.fs;
+    Vec3 extra = Vec3::Zero();
+    if (in.damp && r.type == ContactType::TypeI) {
+      const Vec3 fdt = -beta * pc.ks * vt;
+      extra = (-beta * pc.kn * vn) * n + fdt;
+      f.fb += extra;
+      fm += fdt;
+    }
+    const Vec3 mom = fm.cross(n);
+    f.ta = geo.ra * mom;
+    f.tb = geo.rb * mom;
+    for (int c = 0; c < 3; ++c) {
+      out.fb[c][i] = f.fb[c];
+      out.ta[c][i] = f.ta[c];
+      out.tb[c][i] = f.tb[c];
+      out.extra[c][i] = extra[c];
+    }
+    for (int r1 = 0; r1 < 3; ++r1)
+      for (int c = 0; c < 3; ++c) out.stress[3 * r1 + c][i] += f.fb[r1] * f.arm[c];
+    out.overlap[i] = -geo.gap > s.set.overlap_limit * std::min(geo.ra, geo.rb) ? 1.0 : 0.0;
+    out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
+  };
 
   ElasticLaneOutput out;
-  const int k_end = st.first[hi];
   int current = -1;
-  for (int k0 = st.first[lo]; k0 < k_end; k0 += kLanes) {
-    const int n = std::min(kLanes, k_end - k0);
-    for (int i = 0; i < n; ++i) {
-      const int k = k0 + i, a = st.a[k], b = st.b[k];
-      const int was = st.flag[k];
-      out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
-      const double ra = p.radius[a], rb = p.radius[b];
-      out.ra[i] = ra;
-      out.rb[i] = rb;
-      for (int c = 0; c < 3; ++c) {
-        out.d[c][i] = p.pos[b][c] - p.pos[a][c];
-        out.dv[c][i] = p.vel[b][c] - p.vel[a][c];
-        out.u[c][i] = rb * p.spin[b][c] + ra * p.spin[a][c];
+  for (int blk = lo / kBlock; blk * kBlock < hi; ++blk) {
+    const int k_lo = st.first[blk * kBlock], k_hi = st.first[std::min(hi, (blk + 1) * kBlock)];
+    for (auto& row : out.stress) std::fill(row, row + kLanes, 0.0);
+    for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
+      const int n = std::min(kLanes, k_hi - k0);
+      for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
+        const int k = k0 + i;
+        const long a = pa[k], b = pb[k];
+        const int was = flag[k];
+        out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
+        const double ra = rad[a], rb = rad[b];
+        out.ra[i] = ra;
+        out.rb[i] = rb;
+        for (int c = 0; c < 3; ++c) {
+          out.d[c][i] = pos[3 * b + c] - pos[3 * a + c];
+          out.dv[c][i] = vel[3 * b + c] - vel[3 * a + c];
+          out.u[c][i] = rb * spin[3 * b + c] + ra * spin[3 * a + c];
+        }
+      }
+      elastic_lanes(in, s.set.overlap_limit, k0, n, out);
+      for (int i = 0; i < n; ++i) {
+        const int k = k0 + i;
+        if (out.redo[i] != 0) redo(i, k, out);
+        const int f = static_cast<int>(out.flag[i]);
+        flag[k] = static_cast<std::uint8_t>(f);
+        if (!(f & kInRange)) continue;
+        const int a = pa[k];
+        if (a != current) {
+          if (current >= 0) sums.end();
+          sums.begin(a);
+          current = a;
+        }
+        if (keep_damping && (f & kTypeMask) == static_cast<int>(ContactType::TypeI))
+          st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
+        if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
+        if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
+        sums.forces(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]),
+                    Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]));
       }
     }
-    elastic_lanes(in, s.set.overlap_limit, k0, n, out);
-    for (int i = 0; i < n; ++i) {
-      const int k = k0 + i;
-      const int f = static_cast<int>(out.flag[i]);
-      st.flag[k] = static_cast<std::uint8_t>(f);
-      if (!(f & kInRange)) continue;
-      const int a = st.a[k];
-      if (a != current) {
-        if (current >= 0) sums.end();
-        sums.begin(a);
-        current = a;
-      }
-      if (in.damp && (f & kTypeMask) == static_cast<int>(ContactType::TypeI))
-        st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
-      if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
-      if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
-      sums.add(st.b[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]),
-               Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]), Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
+    std::array<double, 9>& part = stress_parts[blk];
+    for (int ij = 0; ij < 9; ++ij) {
+      double sum = 0;
+      for (int i = 0; i < kLanes; ++i) sum += out.stress[ij][i];
+      part[ij] = sum;
     }
   }
   if (current >= 0) sums.end();
-  sums.finish();
 }
 
 }  // namespace asbal::dem

@@ -72,7 +72,8 @@ struct PairStore {
   std::vector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
   AggregateArrays agg;
   std::vector<BinderHistory> binder; // empty, or one per pair
-  std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I contact
+  std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
+                                     // contact, as of the engine's last recording cycle
   std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   std::vector<ContactState> law_state;

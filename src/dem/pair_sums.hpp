@@ -1,6 +1,7 @@
 // The sums of one thread's pass over its particles a ∈ [lo, hi): each contact's force and moments
 // go to its two particles, every particle adding its contacts in (a, b) order (the order one thread
-// would use), and the stress goes to the partial sum of a's block of kBlock particles. A particle
+// would use), and the stress goes to the partial sum of a's block of kBlock particles (unless the
+// caller sums the stress itself: stress = nullptr). A particle
 // whose first listed partner lies below lo has its sum begun by an earlier thread: its
 // contributions are deferred and added after the loop, in thread order.
 #pragma once
@@ -29,7 +30,7 @@ class PairSums {
 
   // Particles in ascending order; those without contacts may be left out.
   void begin(int a) {
-    if (a / kBlock != block_) {
+    if (stress_ && a / kBlock != block_) {
       if (block_ >= 0) std::copy(sum_, sum_ + 9, stress_[block_].begin());
       std::fill(sum_, sum_ + 9, 0.0);
       block_ = a / kBlock;
@@ -44,6 +45,10 @@ class PairSums {
   void add(int b, const Vec3& fb, const Vec3& ta, const Vec3& tb, const Vec3& arm) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) sum_[3 * i + j] += fb[i] * arm[j];
+    forces(b, fb, ta, tb);
+  }
+
+  void forces(int b, const Vec3& fb, const Vec3& ta, const Vec3& tb) {
     if (own_) {
       fa_ -= fb;
       ta_ += ta;

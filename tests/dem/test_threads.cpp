@@ -1,7 +1,10 @@
 // Thread count does not change results: the benchmark's dense packing in each bench mode (Type I and
 // Type II contacts, exact and 1995 binder) is bitwise the same after 1000 cycles on 1 and 2 threads.
-// (test_engine.cpp checks a sparse two-size sample; this one the dense periodic packing of the bench.)
+// (test_engine.cpp checks a sparse two-size sample; this one the dense periodic packing of the bench,
+// 200 spheres: two blocks of 128, one per thread.)
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "dem/bench.hpp"
 #include "test_engine_support.hpp"
@@ -20,15 +23,31 @@ const Packing& dense() {
   return p;
 }
 
-void same_for_threads(BenchMode mode) {
+// The same packing in a shuffled order: nearly every particle has partners in the other thread's
+// half, so most sums pass through the deferred contributions.
+const Packing& shuffled() {
+  static const Packing p = [] {
+    Packing q = dense();
+    std::mt19937_64 rng(7);
+    for (int i = q.size() - 1; i > 0; --i) {
+      const int j = static_cast<int>(rng() % static_cast<std::uint64_t>(i + 1));
+      std::swap(q.pos[i], q.pos[j]);
+      std::swap(q.radius[i], q.radius[j]);
+    }
+    return q;
+  }();
+  return p;
+}
+
+void same_for_threads(BenchMode mode, const Packing& packing = dense()) {
   const long cycles = testing::kSanitized ? 40 : 1000;  // sanitizer builds are ~100x slower
-  Engine one = bench_engine(dense(), mode);
+  Engine one = bench_engine(packing, mode);
   one.cycle(cycles);
-  ASSERT_GT(one.measure().n_force, dense().size());  // a dense packing: the contact law is exercised
+  ASSERT_GT(one.measure().n_force, packing.size());  // a dense packing: the contact law is exercised
   if (mode != BenchMode::Elastic) {
     ASSERT_GT(one.measure().n_type2, 0);
   }
-  Engine two = bench_engine(dense(), mode);
+  Engine two = bench_engine(packing, mode);
   two.set_threads(2);
   two.cycle(cycles);
   EXPECT_TRUE(two.serialize() == one.serialize());
@@ -37,6 +56,8 @@ void same_for_threads(BenchMode mode) {
 TEST(Threads, ElasticBitwiseAfter1000Cycles) { same_for_threads(BenchMode::Elastic); }
 TEST(Threads, BinderBitwiseAfter1000Cycles) { same_for_threads(BenchMode::Binder); }
 TEST(Threads, Asbal1995BitwiseAfter1000Cycles) { same_for_threads(BenchMode::Asbal1995); }
+TEST(Threads, ShuffledOrderElasticBitwise) { same_for_threads(BenchMode::Elastic, shuffled()); }
+TEST(Threads, ShuffledOrderBinderBitwise) { same_for_threads(BenchMode::Binder, shuffled()); }
 
 }  // namespace
 }  // namespace asbal::dem

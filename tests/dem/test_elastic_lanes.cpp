@@ -1,0 +1,77 @@
+// The vectorised dry-aggregate pair loop (elastic_lanes, used whenever no pair type has a binder,
+// Hertz or cohesion) against the general law: the same engine driven through asbal_update() as a
+// user law takes the general path. Without damping the two must agree bitwise in every particle
+// state and contact history; with stiffness damping (whose moment the general path forms in two
+// parts) to 1e-12 of the particle radius.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "dem/bench.hpp"
+#include "test_engine_support.hpp"
+
+namespace asbal::dem {
+namespace {
+
+class GeneralPath : public ContactLaw {
+ public:
+  std::string name() const override { return "asbal-general"; }
+  ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) const override {
+    return asbal_update(g, c, dt, s);
+  }
+};
+
+const Packing& dense() {
+  static const Packing p = [] {
+    PackingProtocol q;
+    q.n = 300;
+    q.compaction_cycles = testing::kSanitized ? 60 : 400;
+    q.relaxation_cycles = testing::kSanitized ? 20 : 100;
+    return build_packing(q);
+  }();
+  return p;
+}
+
+// A sheared, compressed packing: contacts form, slide, turn and open.
+Engine sample(bool damped, bool general) {
+  Engine e = bench_engine(dense(), BenchMode::Elastic);
+  if (!damped) e.set_damping(0, 0, false, false);
+  e.set_grid(-20, -20, -20, 50, 0, 0);
+  if (general) e.set_contact_law(std::make_shared<GeneralPath>());
+  return e;
+}
+
+void compare(bool damped) {
+  const long cycles = testing::kSanitized ? 40 : 400;
+  Engine fast = sample(damped, false), slow = sample(damped, true);
+  fast.cycle(cycles);
+  slow.cycle(cycles);
+  const Measurement m = fast.measure();
+  ASSERT_GT(m.n_force, dense().size());  // dense: the law is exercised
+  ASSERT_GT(m.n_sliding, 0);
+  const Particles &a = fast.particles(), &b = slow.particles();
+  const double tol = damped ? 1e-12 * a.radius[0] : 0.0;
+  for (int i = 0; i < a.size(); ++i) {
+    ASSERT_LE((a.pos[i] - b.pos[i]).norm(), tol) << "particle " << i;
+    ASSERT_LE((a.vel[i] - b.vel[i]).norm(), tol / 2e-6) << "particle " << i;  // Δt = 2e-6 s
+    ASSERT_LE((a.spin[i] - b.spin[i]).norm(), tol / 2e-6 / a.radius[i]) << "particle " << i;
+  }
+  const Contacts ca = fast.capture().c, cb = slow.capture().c;
+  ASSERT_EQ(ca.a, cb.a);
+  ASSERT_EQ(ca.b, cb.b);
+  for (int k = 0; k < ca.size(); ++k) {
+    const double scale = damped ? 1e-9 * (1 + std::abs(ca.state[k].fn_agg)) : 0.0;
+    ASSERT_LE(std::abs(ca.state[k].fn_agg - cb.state[k].fn_agg), scale) << "contact " << k;
+    ASSERT_LE((ca.state[k].fs_agg - cb.state[k].fs_agg).norm(), scale) << "contact " << k;
+    ASSERT_EQ(ca.type[k], cb.type[k]);
+    ASSERT_EQ(ca.sliding[k], cb.sliding[k]);
+  }
+  // the stress sums run lane by lane in one path and pair by pair in the other
+  EXPECT_NEAR(m.s0, slow.measure().s0, 1e-12 * std::abs(m.s0));
+}
+
+TEST(ElasticLanes, MatchTheGeneralLawBitwiseWithoutDamping) { compare(false); }
+TEST(ElasticLanes, MatchTheGeneralLawWithStiffnessDamping) { compare(true); }
+
+}  // namespace
+}  // namespace asbal::dem
