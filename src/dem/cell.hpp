@@ -12,16 +12,16 @@ struct CellGeom {
   Vec3 L = Vec3::Ones();
   double step = 0;  // x-offset of the image across the y boundary
 
-  // Nearest image of the separation d = xb − xa. Components within a quarter period skip the
-  // division: there floor(d/L + 0.5) is 0 whatever the rounding, so the result is the same.
+  // Nearest image of the separation d = xb − xa. Components within a quarter period are left
+  // alone: there floor(d/L + 0.5) is 0 whatever the rounding. (elastic_lanes.cpp does the same.)
   Vec3 min_image(Vec3 d) const {
     if (!(std::abs(d.y()) < 0.25 * L.y())) {
-      const double ky = std::floor(d.y() / L.y() + 0.5);
+      const double ky = std::floor(d.y() * (1.0 / L.y()) + 0.5);
       d.y() -= ky * L.y();
       d.x() -= ky * step;
     }
-    if (!(std::abs(d.x()) < 0.25 * L.x())) d.x() -= std::floor(d.x() / L.x() + 0.5) * L.x();
-    if (!(std::abs(d.z()) < 0.25 * L.z())) d.z() -= std::floor(d.z() / L.z() + 0.5) * L.z();
+    if (!(std::abs(d.x()) < 0.25 * L.x())) d.x() -= std::floor(d.x() * (1.0 / L.x()) + 0.5) * L.x();
+    if (!(std::abs(d.z()) < 0.25 * L.z())) d.z() -= std::floor(d.z() * (1.0 / L.z()) + 0.5) * L.z();
     return d;
   }
 

@@ -26,8 +26,8 @@ ContactView Engine::Impl::store_view(int a, int k) const {
     return v;
   }
   const bool binder = !store.binder.empty();
-  v.fn = binder ? h.fn + store.binder[k].fn : h.fn;
-  v.fs = binder ? Vec3(h.fs + store.binder[k].fs) : h.fs;
+  v.fn = binder ? h.fn + store.binder.fn[k] : h.fn;
+  v.fs = binder ? Vec3(h.fs + Vec3(store.binder.fsx[k], store.binder.fsy[k], store.binder.fsz[k])) : h.fs;
   v.force_on_b = v.fn * v.normal + v.fs;
   if (!store.damping.empty() && v.type == ContactType::TypeI) v.force_on_b += store.damping[k];
   return v;

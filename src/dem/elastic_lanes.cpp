@@ -16,8 +16,49 @@ namespace asbal::dem {
 #define ASBAL_LANE_CLONES
 #endif
 
-ASBAL_LANE_CLONES
-void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
+namespace {
+
+// One vector of the history turned from the old normal o to n (NormalRotation, not flipped).
+struct Turn {
+  double c, qx, qy, qz, inv1, nx, ny, nz;
+  void apply(double& x, double& y, double& z) const {
+    const double kd = (qx * x + qy * y + qz * z) * inv1;
+    double rx = (c * x + (qy * z - qz * y)) + kd * qx;
+    double ry = (c * y + (qz * x - qx * z)) + kd * qy;
+    double rz = (c * z + (qx * y - qy * x)) + kd * qz;
+    const double rd = rx * nx + ry * ny + rz * nz;
+    x = rx - rd * nx;
+    y = ry - rd * ny;
+    z = rz - rd * nz;
+  }
+};
+
+inline double nonzero(double x, double y, double z) {
+  return (x != 0 ? 1.0 : 0.0) + (y != 0 ? 1.0 : 0.0) + (z != 0 ? 1.0 : 0.0);
+}
+
+// The binder element of one direction driven by minus the relative velocity v (binder_normal,
+// binder_shear): stress f and Kelvin displacement k.
+template <LaneBinder B>
+inline void binder_step(const LaneBinderStep& e, double v, double& f, double& k) {
+  double nf = 0, nk = 0;
+  if constexpr (B == LaneBinder::Exact) {
+    const double rate = -v;
+    const double ds = f - rate * e.s_ss, dk = k - rate * e.k_ss;
+    nf = rate * e.s_ss + e.phi[0] * ds + e.phi[1] * dk;
+    nk = rate * e.k_ss + e.phi[2] * ds + e.phi[3] * dk;
+  } else {
+    nf = f - e.inc * v;
+    nk = k;
+  }
+  f = e.active != 0 ? nf : 0.0;
+  k = e.active != 0 ? nk : 0.0;
+}
+
+template <LaneBinder B>
+__attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, double limit, int k0, int n,
+                                                 ElasticLaneOutput& out) {
+  constexpr bool binder = B != LaneBinder::None;
   double* FN = in.fn + k0;
   double* FX = in.fsx + k0;
   double* FY = in.fsy + k0;
@@ -26,21 +67,32 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
   double* NY = in.ny + k0;
   double* NZ = in.nz + k0;
   double* DI = in.distance + k0;
+  double* BF = binder ? in.bfn + k0 : nullptr;
+  double* BU = binder ? in.buk + k0 : nullptr;
+  double* BX = binder ? in.bsx + k0 : nullptr;
+  double* BY = binder ? in.bsy + k0 : nullptr;
+  double* BZ = binder ? in.bsz + k0 : nullptr;
+  double* KX = binder ? in.bkx + k0 : nullptr;
+  double* KY = binder ? in.bky + k0 : nullptr;
+  double* KZ = binder ? in.bkz + k0 : nullptr;
+  const LaneBinderStep bn = in.normal, bs = in.shear;
   const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, step = in.step;
+  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly, iLz = 1.0 / Lz;
   const double kn = in.kn, ks_dt = in.ks_dt, mu1 = in.mu_typeI, mu2 = in.mu_typeII, lmin = in.lmin, dt = in.dt;
   const double bkn = in.beta_kn, bks = in.beta_ks;
   const double damp = in.damp ? 1.0 : 0.0;
+  const double no_tension = in.tension ? 0.0 : 1.0;
 
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     // nearest image (CellGeom::min_image)
     double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
-    const double ky = !(std::abs(dy) < 0.25 * Ly) ? std::floor(dy / Ly + 0.5) : 0.0;
+    const double ky = !(std::abs(dy) < 0.25 * Ly) ? std::floor(dy * iLy + 0.5) : 0.0;
     dy -= ky * Ly;
     dx -= ky * step;
-    const double kx = !(std::abs(dx) < 0.25 * Lx) ? std::floor(dx / Lx + 0.5) : 0.0;
+    const double kx = !(std::abs(dx) < 0.25 * Lx) ? std::floor(dx * iLx + 0.5) : 0.0;
     dx -= kx * Lx;
-    const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz / Lz + 0.5) : 0.0;
+    const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz * iLz + 0.5) : 0.0;
     dz -= kz * Lz;
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double ra = out.ra[i], rb = out.rb[i];
@@ -67,19 +119,13 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     const double qx = oy * nz - oz * ny, qy = oz * nx - ox * nz, qz = ox * ny - oy * nx;
     const double flipped = 1 + c < 1e-12 ? 1.0 : 0.0;
     const double inv1 = 1 / (1 + c);
-    const double kd = (qx * sx + qy * sy + qz * sz) * inv1;
-    double rx = (c * sx + (qy * sz - qz * sy)) + kd * qx;
-    double ry = (c * sy + (qz * sx - qx * sz)) + kd * qy;
-    double rz = (c * sz + (qx * sy - qy * sx)) + kd * qz;
-    const double rd = rx * nx + ry * ny + rz * nz;
-    rx -= rd * nx;
-    ry -= rd * ny;
-    rz -= rd * nz;
-    const double shear = (sx != 0 ? 1.0 : 0.0) + (sy != 0 ? 1.0 : 0.0) + (sz != 0 ? 1.0 : 0.0);
-    const double moved = (ox != nx ? 1.0 : 0.0) + (oy != ny ? 1.0 : 0.0) + (oz != nz ? 1.0 : 0.0);
-    const bool turn = (last != 0 ? shear * moved : 0.0) > 0;
+    const Turn turning{c, qx, qy, qz, inv1, nx, ny, nz};
+    double rx = sx, ry = sy, rz = sz;
+    turning.apply(rx, ry, rz);
+    const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
+    const bool turn = nonzero(sx, sy, sz) * moved > 0;
     // a normal reversed within one step has no unique rotation: the caller redoes the pair
-    const double redo = turn ? inr * typeI * flipped : 0.0;
+    const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
     out.old[0][i] = FN[i];
     out.old[1][i] = sx;
@@ -94,8 +140,33 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     fx = last != 0 ? fx : 0.0;
     fy = last != 0 ? fy : 0.0;
     fz = last != 0 ? fz : 0.0;
+    double gn = 0, gu = 0, gx = 0, gy = 0, gz = 0, hx = 0, hy = 0, hz = 0;  // binder fn, uk_n, fs, uk_s
+    if constexpr (binder) {
+      const double was = last != 0 ? 1.0 : 0.0;
+      gn = was != 0 ? BF[i] : 0.0;
+      gu = was != 0 ? BU[i] : 0.0;
+      const double x0 = BX[i], y0 = BY[i], z0 = BZ[i], u0 = KX[i], v0 = KY[i], w0 = KZ[i];
+      out.old[7][i] = BF[i];
+      out.old[8][i] = BU[i];
+      out.old[9][i] = x0;
+      out.old[10][i] = y0;
+      out.old[11][i] = z0;
+      out.old[12][i] = u0;
+      out.old[13][i] = v0;
+      out.old[14][i] = w0;
+      double x1 = x0, y1 = y0, z1 = z0, u1 = u0, v1 = v0, w1 = w0;
+      turning.apply(x1, y1, z1);
+      turning.apply(u1, v1, w1);
+      const bool tb = nonzero(x0, y0, z0) * moved > 0, tk = nonzero(u0, v0, w0) * moved > 0;
+      gx = was != 0 ? (tb ? x1 : x0) : 0.0;
+      gy = was != 0 ? (tb ? y1 : y0) : 0.0;
+      gz = was != 0 ? (tb ? z1 : z0) : 0.0;
+      hx = was != 0 ? (tk ? u1 : u0) : 0.0;
+      hy = was != 0 ? (tk ? v1 : v0) : 0.0;
+      hz = was != 0 ? (tk ? w1 : w0) : 0.0;
+    }
 
-    // Type I: the linear springs; Type II and None carry nothing without a binder
+    // Type I: the linear springs (Type II and None: no aggregate force)
     double fn = last == 2 ? FN[i] - kn * vn * dt : kn * (-gap);
     fx -= ks_dt * tx;
     fy -= ks_dt * ty;
@@ -106,17 +177,64 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     fy = keep ? fy : 0.0;
     fz = keep ? fz : 0.0;
 
+    // the binder in Type I and II (none: a fresh history, zero), then no tension
+    double ft = fn, sx1 = fx, sy1 = fy, sz1 = fz;  // total normal and shear force
+    if constexpr (binder) {
+      binder_step<B>(bn, vn, gn, gu);
+      binder_step<B>(bs, tx, gx, hx);
+      binder_step<B>(bs, ty, gy, hy);
+      binder_step<B>(bs, tz, gz, hz);
+      ft = fn + gn;
+      const bool clear = (none != 0 ? 1.0 : (ft < 0 ? no_tension : 0.0)) != 0;
+      fn = clear ? 0.0 : fn;
+      fx = clear ? 0.0 : fx;
+      fy = clear ? 0.0 : fy;
+      fz = clear ? 0.0 : fz;
+      gn = clear ? 0.0 : gn;
+      gu = clear ? 0.0 : gu;
+      gx = clear ? 0.0 : gx;
+      gy = clear ? 0.0 : gy;
+      gz = clear ? 0.0 : gz;
+      hx = clear ? 0.0 : hx;
+      hy = clear ? 0.0 : hy;
+      hz = clear ? 0.0 : hz;
+      ft = clear ? 0.0 : ft;
+      sx1 = fx + gx;
+      sy1 = fy + gy;
+      sz1 = fz + gz;
+    }
+
     // Mohr–Coulomb
-    const double fs_max = typeI != 0 ? mu1 * fn : mu2 * fn;
-    const double f2 = fx * fx + fy * fy + fz * fz;
+    const double fs_max = typeI != 0 ? mu1 * ft : mu2 * ft;
+    const double f2 = sx1 * sx1 + sy1 * sy1 + sz1 * sz1;
     const bool nopos = !(fs_max > 0);
     const bool scale = (nopos ? 0.0 : (f2 > fs_max * fs_max ? 1.0 : 0.0)) != 0;
-    const double loaded = (fn != 0 ? 1.0 : 0.0) + (f2 > 0 ? 1.0 : 0.0);
+    const double loaded = (ft != 0 ? 1.0 : 0.0) + (f2 > 0 ? 1.0 : 0.0);
     const double sliding = nopos ? (loaded > 0 ? 8.0 : 0.0) : (scale ? 8.0 : 0.0);
     const double ratio = fs_max / std::sqrt(f2);
     fx = nopos ? 0.0 : (scale ? fx * ratio : fx);
     fy = nopos ? 0.0 : (scale ? fy * ratio : fy);
     fz = nopos ? 0.0 : (scale ? fz * ratio : fz);
+    if constexpr (binder) {
+      gx = nopos ? 0.0 : (scale ? gx * ratio : gx);
+      gy = nopos ? 0.0 : (scale ? gy * ratio : gy);
+      gz = nopos ? 0.0 : (scale ? gz * ratio : gz);
+      sx1 = nopos ? 0.0 : (scale ? fx + gx : sx1);
+      sy1 = nopos ? 0.0 : (scale ? fy + gy : sy1);
+      sz1 = nopos ? 0.0 : (scale ? fz + gz : sz1);
+      BF[i] = gn;
+      BU[i] = gu;
+      BX[i] = gx;
+      BY[i] = gy;
+      BZ[i] = gz;
+      KX[i] = hx;
+      KY[i] = hy;
+      KZ[i] = hz;
+    } else {
+      sx1 = fx;
+      sy1 = fy;
+      sz1 = fz;
+    }
 
     FN[i] = fn;
     FX[i] = fx;
@@ -131,12 +249,12 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
 
     // forces, stiffness damping (Type I) and moments
     const bool damped = damp * typeI != 0;
-    const double gx = bks * tx, gy = bks * ty, gz = bks * tz;
+    const double dx1 = bks * tx, dy1 = bks * ty, dz1 = bks * tz;
     const double bv = bkn * vn;
-    const double ex = bv * nx + gx, ey = bv * ny + gy, ez = bv * nz + gz;
-    const double bx = fn * nx + fx, by = fn * ny + fy, bz = fn * nz + fz;
+    const double ex = bv * nx + dx1, ey = bv * ny + dy1, ez = bv * nz + dz1;
+    const double bx = ft * nx + sx1, by = ft * ny + sy1, bz = ft * nz + sz1;
     const double fbx = damped ? bx + ex : bx, fby = damped ? by + ey : by, fbz = damped ? bz + ez : bz;
-    const double mx = damped ? fx + gx : fx, my = damped ? fy + gy : fy, mz = damped ? fz + gz : fz;
+    const double mx = damped ? sx1 + dx1 : sx1, my = damped ? sy1 + dy1 : sy1, mz = damped ? sz1 + dz1 : sz1;
     const double cx = my * nz - mz * ny, cy = mz * nx - mx * nz, cz = mx * ny - my * nx;
     out.fb[0][i] = fbx;
     out.fb[1][i] = fby;
@@ -165,6 +283,23 @@ void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, Elas
     out.overlap[i] = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
     out.check[i] = fbx + fby + fbz + tax + tay + taz;
   }
+}
+
+}  // namespace
+
+ASBAL_LANE_CLONES
+void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
+  lanes<LaneBinder::None>(in, limit, k0, n, out);
+}
+
+ASBAL_LANE_CLONES
+void exact_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
+  lanes<LaneBinder::Exact>(in, limit, k0, n, out);
+}
+
+ASBAL_LANE_CLONES
+void asbal1995_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
+  lanes<LaneBinder::Asbal1995>(in, limit, k0, n, out);
 }
 
 }  // namespace asbal::dem

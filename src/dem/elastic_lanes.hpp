@@ -1,8 +1,10 @@
-// The dry-aggregate contact law over a run of consecutive listed pairs at once, written lane by
-// lane for the vector units: geometry, classification, the stored shear force's rotation, the
-// linear springs, Mohr–Coulomb and stiffness damping, exactly as asbal_forces<false> and the pair
-// loop of forces.cpp do them, with every branch taken as a selection. The stress is summed per lane;
-// the sums to particles, which need the pairs in order, are left to the caller.
+// The contact law over a run of consecutive listed pairs at once, written lane by lane for the
+// vector units: geometry, classification, the stored shear forces' rotation, the linear springs,
+// the Burgers binder (exact or asbal1995), no tension, Mohr–Coulomb and stiffness damping, exactly
+// as asbal_forces and the pair loop of forces.cpp do them, with every branch taken as a selection.
+// For engines whose pair types present share one set of constants without Hertz or cohesion. The
+// stress is summed per lane; the sums to particles, which need the pairs in order, are left to the
+// caller.
 #pragma once
 
 #include <cstdint>
@@ -11,14 +13,26 @@ namespace asbal::dem {
 
 inline constexpr int kLanes = 64;  // pairs per run
 
+enum class LaneBinder { None, Exact, Asbal1995 };
+
+struct LaneBinderStep {  // one direction of the binder (BurgersPropagator or the 1995 increment)
+  double active = 0;     // 1 when the binder acts in this direction
+  double phi[4] = {}, s_ss = 0, k_ss = 0;  // exact step: BurgersPropagator's coefficients
+  double inc = 0;                          // asbal1995: increment per unit rate
+};
+
 struct ElasticLaneInput {
   // the aggregate history of each pair, read and updated
   double *fn, *fsx, *fsy, *fsz, *nx, *ny, *nz, *distance;
+  // the binder history (LaneBinder other than None)
+  double *bfn, *buk, *bsx, *bsy, *bsz, *bkx, *bky, *bkz;
   double Lx, Ly, Lz, step;                       // cell and shear step
   double rate0, rate1, rate2, rate3x2;           // ed11 ed22 ed33 and 2·ed12 of the last motion
   double kn, ks_dt, mu_typeI, mu_typeII, lmin, dt;
   double beta_kn, beta_ks;                       // −β·kn, −β·ks (0 without stiffness damping)
   bool damp;
+  bool tension;                                  // PairConstants::binder_tension
+  LaneBinderStep normal, shear;
 };
 
 struct ElasticLaneOutput {
@@ -34,17 +48,20 @@ struct ElasticLaneOutput {
   alignas(64) double overlap[kLanes];  // 1: overlap beyond the limit
   alignas(64) double fb[3][kLanes];  // force on b, damping included
   alignas(64) double ta[3][kLanes], tb[3][kLanes];
+  alignas(64) double extra[3][kLanes];  // the damping part of fb
+  alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
   alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the law
-  alignas(64) double old[7][kLanes]; // the history before: fn, fs, normal (for a redo)
+  // the history before (fn, fs, normal; binder fn, uk, fs, uk_s), for a redo
+  alignas(64) double old[15][kLanes];
   // in and out: the stress sums Σ f_i (Ra + Rb) n_j of each lane over the runs of a block (i j =
   // 00 01 02 10 ...), for the pairs in range and not to be redone
   alignas(64) double stress[9][kLanes];
-  alignas(64) double extra[3][kLanes];  // the damping part of fb
-  alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
 };
 
 // Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as
 // Settings::overlap_limit.
 void elastic_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
+void exact_binder_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
+void asbal1995_binder_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
 
 }  // namespace asbal::dem

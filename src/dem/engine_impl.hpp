@@ -65,10 +65,10 @@ struct Engine::Impl {
   void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress
   template <bool Generic, bool Binder, bool Damp>
   void pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);  // forces.cpp
-  // forces_elastic.cpp: the same for the linear aggregate spring alone (no binder, Hertz or
-  // cohesion) with one set of constants, constants[elastic_pair], for every pair present
-  void elastic_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);
-  int elastic_pair = -1;  // prepare(): that pair type, or −1
+  // forces_lanes.cpp: the same in the vector units, for engines whose pair types present share one
+  // set of constants, constants[lane_pair], without Hertz or cohesion
+  void lane_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);
+  int lane_pair = -1;  // prepare(): that pair type, or −1
   bool direct_law() const { return s.set.law_name == "asbal" && law->name() == "asbal"; }
   // contacts.cpp: the contacts of the last cycle, from the store or the restored s.c
   int contact_count() const;

@@ -90,7 +90,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
         cs.last_normal = h.normal;
         cs.last_type = static_cast<ContactType>(was & kTypeMask);
         if constexpr (Binder) {
-          const BinderHistory& bh = st.binder[k];
+          const BinderHistory bh = st.binder.get(k);
           cs.fn_bind = bh.fn;
           cs.uk_n = bh.uk_n;
           cs.fs_bind = bh.fs;
@@ -113,7 +113,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
         fb = r.fn * n + r.fs;
         fm = r.fs;
         agg.set_force(k, cs.fn_agg, cs.fs_agg);
-        if constexpr (Binder) st.binder[k] = {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s};
+        if constexpr (Binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
       }
       agg.set_geometry(k, n, geo.distance);
       flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
@@ -147,7 +147,7 @@ void Engine::Impl::contact_forces(double dt) {
   const int np = p.size();
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
-  set_binder_history(store, binder_active && elastic_pair < 0 && !generic);
+  set_binder_history(store, binder_active && !generic);
   set_damping_record(store, beta > 0);
   contact_index_valid = false;
 
@@ -178,8 +178,8 @@ void Engine::Impl::contact_forces(double dt) {
     if (generic)
       beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
                : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
-    else if (elastic_pair >= 0)
-      elastic_pair_loop(t, lo, hi, dt, beta, bad[t]);
+    else if (lane_pair >= 0)
+      lane_pair_loop(t, lo, hi, dt, beta, bad[t]);
     else if (binder_active)
       beta > 0 ? pair_loop<false, true, true>(t, lo, hi, dt, beta, bad[t])
                : pair_loop<false, true, false>(t, lo, hi, dt, beta, bad[t]);

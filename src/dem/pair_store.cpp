@@ -14,10 +14,11 @@ ContactState PairStore::state(int k) const {
   s.fn_agg = h.fn;
   s.fs_agg = h.fs;
   if (!binder.empty()) {
-    s.fn_bind = binder[k].fn;
-    s.uk_n = binder[k].uk_n;
-    s.fs_bind = binder[k].fs;
-    s.uk_s = binder[k].uk_s;
+    const BinderHistory bh = binder.get(k);
+    s.fn_bind = bh.fn;
+    s.uk_n = bh.uk_n;
+    s.fs_bind = bh.fs;
+    s.uk_s = bh.uk_s;
   }
   s.last_normal = h.normal;
   s.last_type = t;
@@ -30,7 +31,7 @@ void PairStore::set_state(int k, const ContactState& s) {
     return;
   }
   agg.set_force(k, s.fn_agg, s.fs_agg);
-  if (!binder.empty()) binder[k] = {s.fn_bind, s.uk_n, s.fs_bind, s.uk_s};
+  if (!binder.empty()) binder.set(k, {s.fn_bind, s.uk_n, s.fs_bind, s.uk_s});
 }
 
 namespace {
@@ -40,7 +41,7 @@ void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic
   s.b.resize(n);
   s.flag.assign(n, 0);
   s.agg.assign(n);
-  s.binder.assign(binder ? n : 0, BinderHistory{});
+  s.binder.assign(binder ? n : 0);
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
   s.law_out.assign(generic ? n : 0, LawOutput{});
@@ -73,7 +74,7 @@ void rebuild(PairStore& store, const PairList& pairs, int np) {
       if (store.b[j] != next.b[k] || !store.contact(j)) continue;
       next.flag[k] = store.flag[j];
       next.agg.set(k, store.agg.get(j));
-      if (!next.binder.empty()) next.binder[k] = store.binder[j];
+      if (!next.binder.empty()) next.binder.set(k, store.binder.get(j));
       if (!next.damping.empty()) next.damping[k] = store.damping[j];
       if (!next.law_state.empty()) {
         next.law_state[k] = store.law_state[j];
@@ -106,8 +107,8 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
 }
 
 void set_binder_history(PairStore& store, bool on) {
-  if (on && store.binder.empty()) store.binder.assign(store.b.size(), BinderHistory{});
-  if (!on) store.binder = {};
+  if (on && store.binder.empty()) store.binder.assign(store.b.size());
+  if (!on) store.binder.clear();
 }
 
 void set_damping_record(PairStore& store, bool on) {

@@ -65,13 +65,39 @@ struct AggregateArrays {
   }
 };
 
+// BinderHistory per pair, as separate arrays (empty while no binder is active).
+struct BinderArrays {
+  std::vector<double> fn, uk, fsx, fsy, fsz, ukx, uky, ukz;
+
+  bool empty() const { return fn.empty(); }
+  BinderHistory get(int k) const {
+    return {fn[k], uk[k], Vec3(fsx[k], fsy[k], fsz[k]), Vec3(ukx[k], uky[k], ukz[k])};
+  }
+  void set(int k, const BinderHistory& h) {
+    fn[k] = h.fn;
+    uk[k] = h.uk_n;
+    fsx[k] = h.fs.x();
+    fsy[k] = h.fs.y();
+    fsz[k] = h.fs.z();
+    ukx[k] = h.uk_s.x();
+    uky[k] = h.uk_s.y();
+    ukz[k] = h.uk_s.z();
+  }
+  void assign(std::size_t n) {
+    for (auto* v : {&fn, &uk, &fsx, &fsy, &fsz, &ukx, &uky, &ukz}) v->assign(n, 0.0);
+  }
+  void clear() {
+    for (auto* v : {&fn, &uk, &fsx, &fsy, &fsz, &ukx, &uky, &ukz}) *v = {};
+  }
+};
+
 struct PairStore {
   std::vector<int> first;            // pairs of particle a are [first[a], first[a + 1])
   std::vector<int> a;                // a of each pair
   std::vector<int> b;
   std::vector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
   AggregateArrays agg;
-  std::vector<BinderHistory> binder; // empty, or one per pair
+  BinderArrays binder;               // empty, or one per pair
   std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
                                      // contact, as of the engine's last recording cycle
   std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)

@@ -16,8 +16,8 @@ void Engine::Impl::prepare() {
   const Settings& st = s.set;
   constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
   binder_active = false;
-  bool elastic_only = true;
-  elastic_pair = -1;
+  bool lanes = true;
+  lane_pair = -1;
   const double step = dt();
   std::array<bool, kTypes> surf_used{}, size_used{};  // only the combinations present are prepared
   for (auto t : s.p.surf_type) surf_used[t - 1] = true;
@@ -55,17 +55,18 @@ void Engine::Impl::prepare() {
           }
           binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
           if (surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1]) {
-            const PairConstants& e = elastic_pair >= 0 ? constants[elastic_pair] : c;
-            elastic_only = elastic_only && !c.hertz.enabled && c.coh_p == 0 && c.coh_a == 0 &&
-                           !c.binder_n.active() && !c.binder_s.active() && c.kn == e.kn && c.ks == e.ks &&
-                           c.mu_p == e.mu_p && c.mu_a == e.mu_a && c.lmin == e.lmin;
-            if (elastic_pair < 0) elastic_pair = pair_index(sa, sb, za, zb);
+            const PairConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
+            lanes = lanes && !c.hertz.enabled && c.coh_p == 0 && c.coh_a == 0 && c.kn == e.kn && c.ks == e.ks &&
+                    c.mu_p == e.mu_p && c.mu_a == e.mu_a && c.lmin == e.lmin && c.binder_n == e.binder_n &&
+                    c.binder_s == e.binder_s && c.integration == e.integration &&
+                    c.binder_tension == e.binder_tension;
+            if (lane_pair < 0) lane_pair = pair_index(sa, sb, za, zb);
           }
           if (step > 0 && surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])
             dem::prepare(c, step);
         }
     }
-  if (!elastic_only) elastic_pair = -1;
+  if (!lanes || step <= 0) lane_pair = -1;
 }
 
 double Engine::Impl::dt() const {

@@ -87,6 +87,10 @@ class BurgersPropagator {
     s.stress = rate * s_ss_ + phi_[0] * ds + phi_[1] * dk;
     s.kelvin_strain = rate * k_ss_ + phi_[2] * ds + phi_[3] * dk;
   }
+  // The step's coefficients, for code that applies it to many elements at once.
+  const double* phi() const { return phi_; }
+  double steady_stress() const { return s_ss_; }
+  double steady_kelvin() const { return k_ss_; }
 
  private:
   double phi_[4];             // e^(A dt), row-major

@@ -1,10 +1,11 @@
-// The pair loop of forces.cpp for the commonest engine, dry aggregate: the linear spring with
-// friction and no binder, Hertz or cohesion, with the same constants for every pair present. The
-// law runs over runs of consecutive pairs in the vector units (elastic_lanes), block by block so
-// that the lanes' stress sums do not depend on the threads; the sums to particles follow in pair
-// order. A test compares the result with the general law's.
+// The pair loop of forces.cpp for engines whose pair types present share one set of constants,
+// without Hertz or cohesion (the benchmarks, and most specimens): the law runs over runs of
+// consecutive pairs in the vector units (elastic_lanes.hpp), block by block so that the lanes'
+// stress sums do not depend on the threads; the sums to particles follow in pair order. A test
+// compares the result with the general law's.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
@@ -20,10 +21,30 @@ struct PairForce {
 
 }  // namespace
 
-void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
+namespace {
+
+LaneBinderStep lane_step(const BinderConstants& b, const std::optional<rheology::BurgersPropagator>& exact,
+                         double inc) {
+  LaneBinderStep e;
+  if (!b.active()) return e;
+  e.active = 1;
+  e.inc = inc;
+  if (exact) {
+    std::copy(exact->phi(), exact->phi() + 4, e.phi);
+    e.s_ss = exact->steady_stress();
+    e.k_ss = exact->steady_kelvin();
+  }
+  return e;
+}
+
+}  // namespace
+
+void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  const PairConstants& pc = constants[elastic_pair];
+  const PairConstants& pc = constants[lane_pair];
+  const bool binder = pc.binder_n.active() || pc.binder_s.active();
+  const bool exact = pc.integration == BinderIntegration::Exact;
   PairSums sums(p, st, lo, deferred[t], nullptr);
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
@@ -54,6 +75,21 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
   in.damp = beta > 0;
   in.beta_kn = -beta * pc.kn;
   in.beta_ks = -beta * pc.ks;
+  in.tension = pc.binder_tension;
+  if (binder) {
+    BinderArrays& w = st.binder;
+    in.bfn = w.fn.data();
+    in.buk = w.uk.data();
+    in.bsx = w.fsx.data();
+    in.bsy = w.fsy.data();
+    in.bsz = w.fsz.data();
+    in.bkx = w.ukx.data();
+    in.bky = w.uky.data();
+    in.bkz = w.ukz.data();
+    in.normal = lane_step(pc.binder_n, pc.prepared.exact_n, pc.prepared.inc1995_n);
+    in.shear = lane_step(pc.binder_s, pc.prepared.exact_s, pc.prepared.inc1995_s);
+  }
+  const auto kernel = !binder ? elastic_lanes : exact ? exact_binder_lanes : asbal1995_binder_lanes;
   const bool keep_damping = in.damp && record;
 
   const double* __restrict pos = p.pos.data()->data();
@@ -64,7 +100,7 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
   const int* pb = st.b.data();
   std::uint8_t* flag = st.flag.data();
 
-  // The general law for a pair whose normal reversed (as pair_loop<false, false, Damp> does it).
+  // The general law for a pair whose normal reversed (as pair_loop<false, Binder, Damp> does it).
   const auto redo = [&](int i, int k, ElasticLaneOutput& out) {
     const int a = pa[k], b = pb[k];
     const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
@@ -83,8 +119,15 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
     cs.fs_agg = Vec3(out.old[1][i], out.old[2][i], out.old[3][i]);
     cs.last_normal = Vec3(out.old[4][i], out.old[5][i], out.old[6][i]);
     cs.last_type = static_cast<ContactType>(static_cast<int>(out.last[i]));
-    const LawForces r = asbal_forces<false>(geo, vn, vt, pc, dt, cs);
+    if (binder) {
+      cs.fn_bind = out.old[7][i];
+      cs.uk_n = out.old[8][i];
+      cs.fs_bind = Vec3(out.old[9][i], out.old[10][i], out.old[11][i]);
+      cs.uk_s = Vec3(out.old[12][i], out.old[13][i], out.old[14][i]);
+    }
+    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs) : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
+    if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
     h.set_geometry(k, n, geo.distance);
     out.flag[i] = kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0);
     PairForce f{r.fn * n + r.fs, Vec3::Zero(), Vec3::Zero(), (geo.ra + geo.rb) * n};
@@ -132,7 +175,7 @@ void Engine::Impl::elastic_pair_loop(int t, int lo, int hi, double dt, double be
           out.u[c][i] = rb * spin[3 * b + c] + ra * spin[3 * a + c];
         }
       }
-      elastic_lanes(in, s.set.overlap_limit, k0, n, out);
+      kernel(in, s.set.overlap_limit, k0, n, out);
       for (int i = 0; i < n; ++i) {
         const int k = k0 + i;
         if (out.redo[i] != 0) redo(i, k, out);

@@ -1,8 +1,8 @@
-// The vectorised dry-aggregate pair loop (elastic_lanes, used whenever no pair type has a binder,
-// Hertz or cohesion) against the general law: the same engine driven through asbal_update() as a
-// user law takes the general path. Without damping the two must agree bitwise in every particle
-// state and contact history; with stiffness damping (whose moment the general path forms in two
-// parts) to 1e-12 of the particle radius.
+// The vectorised pair loop (elastic_lanes.hpp, used when the pair types present share constants
+// without Hertz or cohesion) against the general law: the same engine driven through
+// asbal_update() as a user law takes the general path. Without damping the two must agree bitwise
+// in every particle state and contact history, dry or with the exact or 1995 binder; with stiffness
+// damping (whose moment the general path forms in two parts) to 1e-12 of the particle radius.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -33,22 +33,25 @@ const Packing& dense() {
 }
 
 // A sheared, compressed packing: contacts form, slide, turn and open.
-Engine sample(bool damped, bool general) {
-  Engine e = bench_engine(dense(), BenchMode::Elastic);
+Engine sample(BenchMode mode, bool damped, bool general) {
+  Engine e = bench_engine(dense(), mode);
   if (!damped) e.set_damping(0, 0, false, false);
   e.set_grid(-20, -20, -20, 50, 0, 0);
   if (general) e.set_contact_law(std::make_shared<GeneralPath>());
   return e;
 }
 
-void compare(bool damped) {
+void compare(BenchMode mode, bool damped) {
   const long cycles = testing::kSanitized ? 40 : 400;
-  Engine fast = sample(damped, false), slow = sample(damped, true);
+  Engine fast = sample(mode, damped, false), slow = sample(mode, damped, true);
   fast.cycle(cycles);
   slow.cycle(cycles);
   const Measurement m = fast.measure();
   ASSERT_GT(m.n_force, dense().size());  // dense: the law is exercised
   ASSERT_GT(m.n_sliding, 0);
+  if (mode != BenchMode::Elastic) {
+    ASSERT_GT(m.n_type2, 0);
+  }
   const Particles &a = fast.particles(), &b = slow.particles();
   const double tol = damped ? 1e-12 * a.radius[0] : 0.0;
   for (int i = 0; i < a.size(); ++i) {
@@ -63,6 +66,9 @@ void compare(bool damped) {
     const double scale = damped ? 1e-9 * (1 + std::abs(ca.state[k].fn_agg)) : 0.0;
     ASSERT_LE(std::abs(ca.state[k].fn_agg - cb.state[k].fn_agg), scale) << "contact " << k;
     ASSERT_LE((ca.state[k].fs_agg - cb.state[k].fs_agg).norm(), scale) << "contact " << k;
+    ASSERT_LE(std::abs(ca.state[k].fn_bind - cb.state[k].fn_bind), scale) << "contact " << k;
+    ASSERT_LE((ca.state[k].fs_bind - cb.state[k].fs_bind).norm(), scale) << "contact " << k;
+    ASSERT_LE((ca.state[k].uk_s - cb.state[k].uk_s).norm(), scale) << "contact " << k;
     ASSERT_EQ(ca.type[k], cb.type[k]);
     ASSERT_EQ(ca.sliding[k], cb.sliding[k]);
   }
@@ -70,8 +76,11 @@ void compare(bool damped) {
   EXPECT_NEAR(m.s0, slow.measure().s0, 1e-12 * std::abs(m.s0));
 }
 
-TEST(ElasticLanes, MatchTheGeneralLawBitwiseWithoutDamping) { compare(false); }
-TEST(ElasticLanes, MatchTheGeneralLawWithStiffnessDamping) { compare(true); }
+TEST(Lanes, DryMatchTheGeneralLawBitwise) { compare(BenchMode::Elastic, false); }
+TEST(Lanes, DryMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Elastic, true); }
+TEST(Lanes, ExactBinderMatchTheGeneralLawBitwise) { compare(BenchMode::Binder, false); }
+TEST(Lanes, Asbal1995BinderMatchTheGeneralLawBitwise) { compare(BenchMode::Asbal1995, false); }
+TEST(Lanes, ExactBinderMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Binder, true); }
 
 }  // namespace
 }  // namespace asbal::dem
