@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact_areas.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -139,8 +140,6 @@ ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, dou
 std::unique_ptr<ContactLaw> make_contact_law(const std::string& name);
 std::vector<std::string> contact_law_names();
 
-// Appendix A areas.
-double binder_area(double ra, double rb, double lmin);              // A_pap at h = Lmin/2
-double dry_area(double ra, double rb, double distance);             // A_pp of overlapping spheres (0 if apart)
+// Appendix A areas: binder_area(Ra, Rb, Lmin) (A_pap) and dry_area(Ra, Rb, D) (A_pp) in contact_areas.hpp.
 
 }  // namespace asbal::dem

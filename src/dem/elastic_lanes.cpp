@@ -80,6 +80,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   const double iLx = 1.0 / Lx, iLy = 1.0 / Ly, iLz = 1.0 / Lz;
   const double kn = in.kn, ks_dt = in.ks_dt, mu1 = in.mu_typeI, mu2 = in.mu_typeII, lmin = in.lmin, dt = in.dt;
   const double bkn = in.beta_kn, bks = in.beta_ks;
+  const double coh_p = in.coh_p, coh_a = in.coh_a;
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
 
@@ -205,7 +206,9 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     }
 
     // Mohr–Coulomb
-    const double fs_max = typeI != 0 ? mu1 * ft : mu2 * ft;
+    double fs_max = typeI != 0 ? mu1 * ft : mu2 * ft;
+    fs_max = typeI * coh_p != 0 ? fs_max + coh_p * dry_area(ra, rb, dist) : fs_max;
+    fs_max = coh_a * rsum != 0 ? fs_max + coh_a * binder_area(ra, rb, lmin) : fs_max;  // (a lane condition)
     const double f2 = sx1 * sx1 + sy1 * sy1 + sz1 * sz1;
     const bool nopos = !(fs_max > 0);
     const bool scale = (nopos ? 0.0 : (f2 > fs_max * fs_max ? 1.0 : 0.0)) != 0;

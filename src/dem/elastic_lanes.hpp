@@ -2,7 +2,7 @@
 // vector units: geometry, classification, the stored shear forces' rotation, the linear springs,
 // the Burgers binder (exact or asbal1995), no tension, Mohr–Coulomb and stiffness damping, exactly
 // as asbal_forces and the pair loop of forces.cpp do them, with every branch taken as a selection.
-// For engines whose pair types present share one set of constants without Hertz or cohesion. The
+// For engines whose pair types present share one set of constants without Hertz. The
 // stress is summed per lane; the sums to particles, which need the pairs in order, are left to the
 // caller.
 #pragma once
@@ -29,6 +29,7 @@ struct ElasticLaneInput {
   double Lx, Ly, Lz, step;                       // cell and shear step
   double rate0, rate1, rate2, rate3x2;           // ed11 ed22 ed33 and 2·ed12 of the last motion
   double kn, ks_dt, mu_typeI, mu_typeII, lmin, dt;
+  double coh_p, coh_a;                           // cohesions (× dry_area, × binder_area)
   double beta_kn, beta_ks;                       // −β·kn, −β·ks (0 without stiffness damping)
   bool damp;
   bool tension;                                  // PairConstants::binder_tension

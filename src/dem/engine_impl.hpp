@@ -66,7 +66,7 @@ struct Engine::Impl {
   template <bool Generic, bool Binder, bool Damp>
   void pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);  // forces.cpp
   // forces_lanes.cpp: the same in the vector units, for engines whose pair types present share one
-  // set of constants, constants[lane_pair], without Hertz or cohesion
+  // set of constants, constants[lane_pair], without Hertz
   void lane_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad);
   int lane_pair = -1;  // prepare(): that pair type, or −1
   bool direct_law() const { return s.set.law_name == "asbal" && law->name() == "asbal"; }

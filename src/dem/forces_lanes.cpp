@@ -1,5 +1,5 @@
 // The pair loop of forces.cpp for engines whose pair types present share one set of constants,
-// without Hertz or cohesion (the benchmarks, and most specimens): the law runs over runs of
+// without Hertz (the benchmarks, the dissertation's decks, most specimens): the law runs over runs of
 // consecutive pairs in the vector units (elastic_lanes.hpp), block by block so that the lanes'
 // stress sums do not depend on the threads; the sums to particles follow in pair order. A test
 // compares the result with the general law's.
@@ -76,6 +76,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   in.beta_kn = -beta * pc.kn;
   in.beta_ks = -beta * pc.ks;
   in.tension = pc.binder_tension;
+  in.coh_p = pc.coh_p;
+  in.coh_a = pc.coh_a;
   if (binder) {
     BinderArrays& w = st.binder;
     in.bfn = w.fn.data();

@@ -56,7 +56,7 @@ void Engine::Impl::prepare() {
           binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
           if (surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1]) {
             const PairConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
-            lanes = lanes && !c.hertz.enabled && c.coh_p == 0 && c.coh_a == 0 && c.kn == e.kn && c.ks == e.ks &&
+            lanes = lanes && !c.hertz.enabled && c.coh_p == e.coh_p && c.coh_a == e.coh_a && c.kn == e.kn && c.ks == e.ks &&
                     c.mu_p == e.mu_p && c.mu_a == e.mu_a && c.lmin == e.lmin && c.binder_n == e.binder_n &&
                     c.binder_s == e.binder_s && c.integration == e.integration &&
                     c.binder_tension == e.binder_tension;

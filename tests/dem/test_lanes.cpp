@@ -1,7 +1,8 @@
 // The vectorised pair loop (elastic_lanes.hpp, used when the pair types present share constants
 // without Hertz or cohesion) against the general law: the same engine driven through
 // asbal_update() as a user law takes the general path. Without damping the two must agree bitwise
-// in every particle state and contact history, dry or with the exact or 1995 binder; with stiffness
+// in every particle state and contact history, dry or with the exact or 1995 binder, with or without
+// cohesion; with stiffness
 // damping (whose moment the general path forms in two parts) to 1e-12 of the particle radius.
 #include <gtest/gtest.h>
 
@@ -33,17 +34,18 @@ const Packing& dense() {
 }
 
 // A sheared, compressed packing: contacts form, slide, turn and open.
-Engine sample(BenchMode mode, bool damped, bool general) {
+Engine sample(BenchMode mode, bool damped, bool general, bool cohesive) {
   Engine e = bench_engine(dense(), mode);
   if (!damped) e.set_damping(0, 0, false, false);
+  if (cohesive) e.set_cohesion(1, 1, 2e3, 1e3, mode == BenchMode::Elastic ? 0 : 4e-4);  // Pa, Pa, m
   e.set_grid(-20, -20, -20, 50, 0, 0);
   if (general) e.set_contact_law(std::make_shared<GeneralPath>());
   return e;
 }
 
-void compare(BenchMode mode, bool damped) {
+void compare(BenchMode mode, bool damped, bool cohesive = false) {
   const long cycles = testing::kSanitized ? 40 : 400;
-  Engine fast = sample(mode, damped, false), slow = sample(mode, damped, true);
+  Engine fast = sample(mode, damped, false, cohesive), slow = sample(mode, damped, true, cohesive);
   fast.cycle(cycles);
   slow.cycle(cycles);
   const Measurement m = fast.measure();
@@ -81,6 +83,8 @@ TEST(Lanes, DryMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Elas
 TEST(Lanes, ExactBinderMatchTheGeneralLawBitwise) { compare(BenchMode::Binder, false); }
 TEST(Lanes, Asbal1995BinderMatchTheGeneralLawBitwise) { compare(BenchMode::Asbal1995, false); }
 TEST(Lanes, ExactBinderMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Binder, true); }
+TEST(Lanes, CohesiveDryMatchTheGeneralLawBitwise) { compare(BenchMode::Elastic, false, true); }
+TEST(Lanes, CohesiveBinderMatchTheGeneralLawBitwise) { compare(BenchMode::Binder, false, true); }
 
 }  // namespace
 }  // namespace asbal::dem
