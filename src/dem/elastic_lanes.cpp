@@ -272,17 +272,9 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     out.tb[0][i] = rb * cx;
     out.tb[1][i] = rb * cy;
     out.tb[2][i] = rb * cz;
-    const double ax = rsum * nx, ay = rsum * ny, az = rsum * nz;
-    const bool sum = (redo == 0.0 ? inr : 0.0) != 0;
-    out.stress[0][i] += sum ? fbx * ax : 0.0;
-    out.stress[1][i] += sum ? fbx * ay : 0.0;
-    out.stress[2][i] += sum ? fbx * az : 0.0;
-    out.stress[3][i] += sum ? fby * ax : 0.0;
-    out.stress[4][i] += sum ? fby * ay : 0.0;
-    out.stress[5][i] += sum ? fby * az : 0.0;
-    out.stress[6][i] += sum ? fbz * ax : 0.0;
-    out.stress[7][i] += sum ? fbz * ay : 0.0;
-    out.stress[8][i] += sum ? fbz * az : 0.0;
+    out.arm[0][i] = rsum * nx;
+    out.arm[1][i] = rsum * ny;
+    out.arm[2][i] = rsum * nz;
     out.overlap[i] = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
     out.check[i] = fbx + fby + fbz + tax + tay + taz;
   }

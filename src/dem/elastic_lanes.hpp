@@ -2,9 +2,8 @@
 // vector units: geometry, classification, the stored shear forces' rotation, the linear springs,
 // the Burgers binder (exact or asbal1995), no tension, Mohr–Coulomb and stiffness damping, exactly
 // as asbal_forces and the pair loop of forces.cpp do them, with every branch taken as a selection.
-// For engines whose pair types present share one set of constants without Hertz. The
-// stress is summed per lane; the sums to particles, which need the pairs in order, are left to the
-// caller.
+// For engines whose pair types present share one set of constants without Hertz. The sums to
+// particles and stress, which need the pairs in order, are left to the caller.
 #pragma once
 
 #include <cstdint>
@@ -54,9 +53,7 @@ struct ElasticLaneOutput {
   alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the law
   // the history before (fn, fs, normal; binder fn, uk, fs, uk_s), for a redo
   alignas(64) double old[15][kLanes];
-  // in and out: the stress sums Σ f_i (Ra + Rb) n_j of each lane over the runs of a block (i j =
-  // 00 01 02 10 ...), for the pairs in range and not to be redone
-  alignas(64) double stress[9][kLanes];
+  alignas(64) double arm[3][kLanes]; // (Ra + Rb) n, the stress arm
 };
 
 // Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as

@@ -1,8 +1,7 @@
 // The pair loop of forces.cpp for engines whose pair types present share one set of constants,
 // without Hertz (the benchmarks, the dissertation's decks, most specimens): the law runs over runs of
-// consecutive pairs in the vector units (elastic_lanes.hpp), block by block so that the lanes'
-// stress sums do not depend on the threads; the sums to particles follow in pair order. A test
-// compares the result with the general law's.
+// consecutive pairs in the vector units (elastic_lanes.hpp); the sums to particles and stress follow
+// in pair order, as in forces.cpp. A test compares the result with the general law's.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -45,7 +44,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const PairConstants& pc = constants[lane_pair];
   const bool binder = pc.binder_n.active() || pc.binder_s.active();
   const bool exact = pc.integration == BinderIntegration::Exact;
-  PairSums sums(p, st, lo, deferred[t], nullptr);
+  PairSums sums(p, st, lo, deferred[t], stress_parts.data());
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   ElasticLaneInput in{};
@@ -150,17 +149,15 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       out.tb[c][i] = f.tb[c];
       out.extra[c][i] = extra[c];
     }
-    for (int r1 = 0; r1 < 3; ++r1)
-      for (int c = 0; c < 3; ++c) out.stress[3 * r1 + c][i] += f.fb[r1] * f.arm[c];
+    for (int c = 0; c < 3; ++c) out.arm[c][i] = f.arm[c];
     out.overlap[i] = -geo.gap > s.set.overlap_limit * std::min(geo.ra, geo.rb) ? 1.0 : 0.0;
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
 
   ElasticLaneOutput out;
   int current = -1;
-  for (int blk = lo / kBlock; blk * kBlock < hi; ++blk) {
-    const int k_lo = st.first[blk * kBlock], k_hi = st.first[std::min(hi, (blk + 1) * kBlock)];
-    for (auto& row : out.stress) std::fill(row, row + kLanes, 0.0);
+  {
+    const int k_lo = st.first[lo], k_hi = st.first[hi];
     for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
       const int n = std::min(kLanes, k_hi - k0);
       for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
@@ -194,18 +191,13 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
           st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
         if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
         if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
-        sums.forces(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]),
-                    Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]));
+        sums.add(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]),
+                 Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]), Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
       }
-    }
-    std::array<double, 9>& part = stress_parts[blk];
-    for (int ij = 0; ij < 9; ++ij) {
-      double sum = 0;
-      for (int i = 0; i < kLanes; ++i) sum += out.stress[ij][i];
-      part[ij] = sum;
     }
   }
   if (current >= 0) sums.end();
+  sums.finish();
 }
 
 }  // namespace asbal::dem

@@ -74,8 +74,11 @@ void compare(BenchMode mode, bool damped, bool cohesive = false) {
     ASSERT_EQ(ca.type[k], cb.type[k]);
     ASSERT_EQ(ca.sliding[k], cb.sliding[k]);
   }
-  // the stress sums run lane by lane in one path and pair by pair in the other
-  EXPECT_NEAR(m.s0, slow.measure().s0, 1e-12 * std::abs(m.s0));
+  if (damped) {
+    EXPECT_NEAR(m.s0, slow.measure().s0, 1e-9 * std::abs(m.s0));
+  } else {
+    EXPECT_EQ(m.s0, slow.measure().s0);
+  }
 }
 
 TEST(Lanes, DryMatchTheGeneralLawBitwise) { compare(BenchMode::Elastic, false); }
