@@ -163,6 +163,13 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
         const int k = k0 + i;
         const long a = pa[k], b = pb[k];
+        if (k + kLanes < k_hi) {  // the next run's partners, from memory while this one computes
+          const long c = pb[k + kLanes];
+          __builtin_prefetch(pos + 3 * c);
+          __builtin_prefetch(vel + 3 * c);
+          __builtin_prefetch(spin + 3 * c);
+          __builtin_prefetch(rad + c);
+        }
         const int was = flag[k];
         out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
         const double ra = rad[a], rb = rad[b];

@@ -60,29 +60,43 @@ void shape(PairStore& s, const PairList& pairs, int np) {
 
 }  // namespace
 
+// Field by field, so that at most one field is held twice (the peak memory of a large run).
 void rebuild(PairStore& store, const PairList& pairs, int np) {
-  PairStore next;
-  resize(next, pairs.size(), !store.binder.empty(), !store.damping.empty(), !store.law_state.empty());
-  shape(next, pairs, np);
+  const std::size_t n = pairs.size();
+  std::vector<int> from(n, -1);  // new pair → the old one whose contact history it keeps
   const int nold = store.particles();
-  for (int a = 0; a < std::min(np, nold); ++a) {  // both lists are sorted by b within a
-    int j = store.first[a];
-    const int jend = store.first[a + 1];
-    for (int k = next.first[a]; k < next.first[a + 1]; ++k) {
-      while (j < jend && store.b[j] < next.b[k]) ++j;
-      if (j == jend) break;
-      if (store.b[j] != next.b[k] || !store.contact(j)) continue;
-      next.flag[k] = store.flag[j];
-      next.agg.set(k, store.agg.get(j));
-      if (!next.binder.empty()) next.binder.set(k, store.binder.get(j));
-      if (!next.damping.empty()) next.damping[k] = store.damping[j];
-      if (!next.law_state.empty()) {
-        next.law_state[k] = store.law_state[j];
-        next.law_out[k] = store.law_out[j];
-      }
+  std::size_t k = 0;
+  for (int a = 0, j = 0; k < n; ++k) {  // both lists are sorted by (a, b)
+    const int pa = pairs.a[k], pb = pairs.b[k];
+    if (pa >= nold) continue;
+    if (pa != a) {
+      a = pa;
+      j = store.first[a];
     }
+    const int jend = store.first[a + 1];
+    while (j < jend && store.b[j] < pb) ++j;
+    if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
   }
-  store = std::move(next);
+  const auto remap = [&](auto& v, auto zero) {
+    if (v.empty()) return;
+    std::remove_reference_t<decltype(v)> w(n, zero);
+    for (std::size_t i = 0; i < n; ++i)
+      if (from[i] >= 0) w[i] = v[from[i]];
+    v.swap(w);
+  };
+  remap(store.flag, std::uint8_t{0});
+  for (auto* v : {&store.agg.fn, &store.agg.fsx, &store.agg.fsy, &store.agg.fsz, &store.agg.nx, &store.agg.ny,
+                  &store.agg.nz, &store.agg.distance, &store.binder.fn, &store.binder.uk, &store.binder.fsx,
+                  &store.binder.fsy, &store.binder.fsz, &store.binder.ukx, &store.binder.uky, &store.binder.ukz})
+    remap(*v, 0.0);
+  remap(store.damping, Vec3(Vec3::Zero()));
+  remap(store.law_state, ContactState{});
+  remap(store.law_out, LawOutput{});
+  if (store.flag.empty()) store.flag.assign(n, 0);  // the first list
+  if (store.agg.fn.empty()) store.agg.assign(n);
+  store.a.resize(n);
+  store.b.resize(n);
+  shape(store, pairs, np);
 }
 
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old) {
