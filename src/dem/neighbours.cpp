@@ -13,8 +13,9 @@ void Engine::Impl::update_neighbours() {
   const double range = contact_range(s.p, lmin);
   double rmax = 0;
   for (double r : s.p.radius) rmax = std::max(rmax, r);
-  // skin: a fifth of the largest radius, less if the cell is small (the range + skin must stay below L/2)
-  skin = std::min(0.2 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
+  // skin: a tenth of the largest radius (the fastest in the dense benchmark packings), less if the
+  // cell is small (the range + skin must stay below L/2)
+  skin = std::min(0.1 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
   if (!(skin > 0)) skin = 0;
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin);
   if (store_current) {
