@@ -43,12 +43,14 @@ struct Engine::Impl {
   mutable bool contact_index_valid = false;
 
   // Verlet list: every pair within contact range + skin at the last build. Valid while twice the
-  // summed largest step of any particle plus the cell strain times the range stays below the skin;
+  // largest displacement of any particle since the build (fluctuating part: a pair's separation
+  // changes by at most twice it) plus the cell strain times the range stays below the skin;
   // the contacts drawn from it are exactly those a full search gives, so rebuilding never changes
   // results.
   bool neighbours_valid = false;
   double skin = 0, list_range = 0;
-  double moved_bound = 0;   // Σ over cycles of max |Δx| (fluctuating part) since the build
+  double moved_bound = 0;   // max over particles of |Σ Δx| (fluctuating part) since the build
+  std::vector<Vec3> moved_since_build;
   double strain_bound = 0;  // Σ over cycles of max |ė| Δt since the build
   long rebuilds = 0;
   int listed_particles = -1;

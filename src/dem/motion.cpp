@@ -18,7 +18,8 @@ void Engine::Impl::move(double dt) {
   const double lo = 1.0 - 0.5 * alpha * dt, hi = 1.0 / (1.0 + 0.5 * alpha * dt);
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
-  double step2_max = 0;
+  double moved2_max = 0;
+  Vec3* moved = moved_since_build.data();
 
   // the cell after this step: the particles are wrapped into it as they move
   CellGeom next = geom();
@@ -28,7 +29,7 @@ void Engine::Impl::move(double dt) {
   const bool two_d = st.two_d;
 
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move) \
-    reduction(max : step2_max)
+    reduction(max : moved2_max)
   for (int i = 0; i < np; ++i) {
     const double m = p.mass[i];
     const Vec3 f = p.force[i] + m * gravity;
@@ -53,9 +54,9 @@ void Engine::Impl::move(double dt) {
     }
     const Vec3 du = v * dt, dr = w * dt;
     if (!std::isfinite(du.x() + du.y() + du.z() + dr.x() + dr.y() + dr.z())) bad_nan = std::min(bad_nan, i);
-    const double len2 = dot3(du, du);
-    step2_max = std::max(step2_max, len2);
-    if (len2 > p.radius[i] * p.radius[i]) bad_move = std::min(bad_move, i);
+    if (dot3(du, du) > p.radius[i] * p.radius[i]) bad_move = std::min(bad_move, i);
+    moved[i] += du;
+    moved2_max = std::max(moved2_max, dot3(moved[i], moved[i]));
     Vec3& x = p.pos[i];
     x += du + affine_velocity(rate, x) * dt;
     next.wrap(x);
@@ -74,7 +75,7 @@ void Engine::Impl::move(double dt) {
     throw NumericalError(what, s.cycle + 1, i, -1);
   }
 
-  moved_bound += std::sqrt(step2_max);
+  moved_bound = std::sqrt(moved2_max);
   strain_bound += std::max({std::abs(rate[0]), std::abs(rate[1]), std::abs(rate[2])}) * dt + 2 * std::abs(rate[3]) * dt;
   s.cell = next.L;
   s.shear_step = next.step;

@@ -29,6 +29,7 @@ void Engine::Impl::update_neighbours() {
   list_range = range + skin;
   neighbours_valid = true;
   moved_bound = 0;
+  moved_since_build.assign(s.p.size(), Vec3::Zero());
   strain_bound = 0;
   ++rebuilds;
 }
