@@ -12,6 +12,9 @@ echo "== benchmarks, once each on a small size (release) =="
 for b in build/release/bench/*; do
   if [ -f "$b" ] && [ -x "$b" ]; then "$b" --benchmark_min_time=0.01 --benchmark_filter='/512$|Small' > /dev/null; fi
 done
+mkdir -p out
+build/release/asbal bench --n 512 --mode all --threads 1,2 --cycles 50 --warmup 5 --repeats 1 \
+  --packing-dir out/bench-smoke > out/bench-smoke.log 2>&1 || { cat out/bench-smoke.log; exit 1; }
 echo "== deck-parser fuzzing (libFuzzer, bounded) =="
 ./fuzz/run_deck_fuzz.sh 30
 echo "all tests passed"
