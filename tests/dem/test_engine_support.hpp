@@ -7,6 +7,7 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/engine.hpp"
+#include "dem/packing.hpp"
 
 namespace asbal::dem::testing {
 
@@ -94,5 +95,14 @@ struct TestRng {
     return static_cast<double>(z >> 11) * 0x1.0p-53;
   }
 };
+
+// A small dense periodic packing by the bench's protocol (shorter compaction under sanitizers).
+inline Packing dense_packing(int n) {
+  PackingProtocol q;
+  q.n = n;
+  q.compaction_cycles = kSanitized ? 60 : 400;
+  q.relaxation_cycles = kSanitized ? 20 : 100;
+  return build_packing(q);
+}
 
 }  // namespace asbal::dem::testing

@@ -23,13 +23,7 @@ class GeneralPath : public ContactLaw {
 };
 
 const Packing& dense() {
-  static const Packing p = [] {
-    PackingProtocol q;
-    q.n = 300;
-    q.compaction_cycles = testing::kSanitized ? 60 : 400;
-    q.relaxation_cycles = testing::kSanitized ? 20 : 100;
-    return build_packing(q);
-  }();
+  static const Packing p = testing::dense_packing(300);
   return p;
 }
 

@@ -13,13 +13,7 @@ namespace asbal::dem {
 namespace {
 
 const Packing& dense() {
-  static const Packing p = [] {
-    PackingProtocol q;
-    q.n = 200;
-    q.compaction_cycles = testing::kSanitized ? 60 : 400;
-    q.relaxation_cycles = testing::kSanitized ? 20 : 100;
-    return build_packing(q);
-  }();
+  static const Packing p = testing::dense_packing(200);
   return p;
 }
 
