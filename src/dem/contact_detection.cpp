@@ -101,6 +101,10 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
       }
     }
   }
+  if (nt == 1) {  // no copy: the list of a large run is its largest transient
+    std::swap(out, part[0]);
+    return;
+  }
   for (const PairList& q : part) {
     out.a.insert(out.a.end(), q.a.begin(), q.a.end());
     out.b.insert(out.b.end(), q.b.begin(), q.b.end());

@@ -1,6 +1,7 @@
 // CONTACT of the flowchart, the search half: the Verlet list is rebuilt when a particle may have
 // come within contact range of one not listed with it, and the contacts' history moves over.
 #include <algorithm>
+#include <utility>
 
 #include "dem/engine_impl.hpp"
 
@@ -19,7 +20,7 @@ void Engine::Impl::update_neighbours() {
   if (!(skin > 0)) skin = 0;
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin);
   if (store_current) {
-    rebuild(store, listed, s.p.size());
+    rebuild(store, std::move(listed), s.p.size());
   } else {
     rebuild(store, listed, s.p.size(), !direct_law(), s.c);
     s.c = Contacts{};

@@ -61,7 +61,7 @@ void shape(PairStore& s, const PairList& pairs, int np) {
 }  // namespace
 
 // Field by field, so that at most one field is held twice (the peak memory of a large run).
-void rebuild(PairStore& store, const PairList& pairs, int np) {
+void rebuild(PairStore& store, PairList&& pairs, int np) {
   const std::size_t n = pairs.size();
   std::vector<int> from(n, -1);  // new pair → the old one whose contact history it keeps
   const int nold = store.particles();
@@ -77,6 +77,10 @@ void rebuild(PairStore& store, const PairList& pairs, int np) {
     while (j < jend && store.b[j] < pb) ++j;
     if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
   }
+  store.a.resize(n);
+  store.b.resize(n);
+  shape(store, pairs, np);
+  pairs = PairList{};  // freed before the fields are moved: the peak of a large run
   const auto remap = [&](auto& v, auto zero) {
     if (v.empty()) return;
     std::remove_reference_t<decltype(v)> w(n, zero);
@@ -94,9 +98,6 @@ void rebuild(PairStore& store, const PairList& pairs, int np) {
   remap(store.law_out, LawOutput{});
   if (store.flag.empty()) store.flag.assign(n, 0);  // the first list
   if (store.agg.fn.empty()) store.agg.assign(n);
-  store.a.resize(n);
-  store.b.resize(n);
-  shape(store, pairs, np);
 }
 
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old) {

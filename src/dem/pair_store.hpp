@@ -119,7 +119,7 @@ struct PairStore {
 
 // The new list `pairs` (sorted by (a, b)) for np particles, keeping the history of the contacts of
 // the store that are listed again.
-void rebuild(PairStore& store, const PairList& pairs, int np);
+void rebuild(PairStore& store, PairList&& pairs, int np);
 // The same from the contact list of a restored state (generic: the law is not the built-in one).
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old);
 
