@@ -80,9 +80,9 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
       const double ra = p.radius[a];
       const int sa = p.surf_type[a] - 1;
       grid.for_each_bin_near(g, xa, range, [&](int bin) {
-        for (int k = grid.start[bin]; k < grid.start[bin + 1]; ++k) {
+        // a bin lists its particles in ascending order: those above a are at its end
+        for (int k = grid.start[bin + 1] - 1; k >= grid.start[bin] && grid.items[k] > a; --k) {
           const int b = grid.items[k];
-          if (b <= a) continue;
           const Vec3 d = g.min_image(p.pos[b] - xa);
           const double l = lmin[sa][p.surf_type[b] - 1];
           const double reach = ra + p.radius[b] + l + kGapTolerance * (ra + p.radius[b]);
