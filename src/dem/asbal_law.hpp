@@ -213,6 +213,30 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   return r;
 }
 
+// A contact's result as forces on the pair: fb = fn n + fs on b (−fb on a) plus, for a Type I
+// contact, the stiffness-proportional damping −β (kn vn n + ks vt) (β = 0: none), and the moments
+// Ra (f × n), Rb (f × n) of its shear part. The pair loops use it as forces.cpp describes.
+struct PairForces {
+  Vec3 fb, ta, tb;
+  Vec3 damping = Vec3::Zero();  // the damping part of fb
+};
+inline PairForces pair_forces(const LawForces& r, const Vec3& n, double vn, const Vec3& vt, const PairConstants& c,
+                              double beta, double ra, double rb) {
+  PairForces f;
+  f.fb = r.fn * n + r.fs;
+  Vec3 fm = r.fs;
+  if (beta > 0 && r.type == ContactType::TypeI) {
+    const Vec3 fdt = -beta * c.ks * vt;
+    f.damping = (-beta * c.kn * vn) * n + fdt;
+    f.fb += f.damping;
+    fm += fdt;
+  }
+  const Vec3 mom = fm.cross(n);
+  f.ta = ra * mom;
+  f.tb = rb * mom;
+  return f;
+}
+
 template <bool Binder>
 inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept {
   const Vec3& n = g.normal;

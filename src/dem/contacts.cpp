@@ -52,13 +52,8 @@ ContactView Engine::Impl::list_view(int i) const {
 void Engine::Impl::index_contacts() const {
   if (contact_index_valid) return;
   contact_pair.clear();
-  contact_first_a.clear();
-  for (int a = 0; a < store.particles(); ++a)
-    for (int k = store.first[a]; k < store.first[a + 1]; ++k)
-      if (store.contact(k)) {
-        contact_pair.push_back(k);
-        contact_first_a.push_back(a);
-      }
+  for (int k = 0; k < store.size(); ++k)
+    if (store.contact(k)) contact_pair.push_back(k);
   contact_index_valid = true;
 }
 
@@ -76,7 +71,7 @@ ContactView Engine::Impl::contact(int i) const {
   index_contacts();
   if (i < 0 || i >= static_cast<int>(contact_pair.size()))
     throw std::out_of_range(fmt::format("contact {} does not exist", i));
-  return store_view(contact_first_a[i], contact_pair[i]);
+  return store_view(store.a[contact_pair[i]], contact_pair[i]);
 }
 
 Contacts Engine::Impl::contact_list() const {

@@ -39,7 +39,7 @@ struct Engine::Impl {
 
   std::vector<std::vector<Deferred>> deferred;
   std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order
-  mutable std::vector<int> contact_pair, contact_first_a;  // contact i → pair, and its a (views)
+  mutable std::vector<int> contact_pair;  // contact i → its pair (views)
   mutable bool contact_index_valid = false;
 
   // Verlet list: every pair within contact range + skin at the last build. Valid while twice the
@@ -79,7 +79,7 @@ struct Engine::Impl {
   void for_each_contact(F&& f) const;  // f(const ContactView&) in contact order
   ContactView store_view(int a, int k) const;
   ContactView list_view(int i) const;
-  void index_contacts() const;       // contact_pair, contact_first_a
+  void index_contacts() const;       // contact_pair
   Contacts contact_list() const;     // with histories, for capture()
   void release_store();              // s.c ← the store (before a restore-like change)
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards

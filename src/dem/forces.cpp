@@ -98,40 +98,33 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
         }
       }
       LawForces r;
-      Vec3 fb, tqa, tqb, fm;  // fm: the shear force whose moment the spheres take
+      Vec3 fb, tqa, tqb;
       if constexpr (Generic) {
         geo.rel_velocity = vrel;
         const ContactResult res = law->update(geo, pc, dt, cs);
         r = {res.type, res.fn, res.fs, res.sliding};
-        fb = res.force_on_b;
-        tqa = res.torque_a;
-        tqb = res.torque_b;
-        fm = Vec3::Zero();
         st.set_state(k, cs);
+        // the law's own moments, and the damping as pair_forces() adds it
+        LawForces shearless = r;
+        shearless.fn = 0;
+        shearless.fs.setZero();
+        const PairForces damped = pair_forces(shearless, n, vn, vt, pc, Damp ? beta : 0.0, ra, geo.rb);
+        fb = res.force_on_b + damped.damping;
+        tqa = res.torque_a + damped.ta;
+        tqb = res.torque_b + damped.tb;
+        if (Damp && record && r.type == ContactType::TypeI) st.damping[k] = damped.damping;
       } else {
         r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs);
-        fb = r.fn * n + r.fs;
-        fm = r.fs;
         agg.set_force(k, cs.fn_agg, cs.fs_agg);
         if constexpr (Binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
+        const PairForces f = pair_forces(r, n, vn, vt, pc, Damp ? beta : 0.0, ra, geo.rb);
+        fb = f.fb;
+        tqa = f.ta;
+        tqb = f.tb;
+        if (Damp && record && r.type == ContactType::TypeI) st.damping[k] = f.damping;
       }
       agg.set_geometry(k, n, geo.distance);
       flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
-      if (Damp && r.type == ContactType::TypeI) {
-        const Vec3 fdt = -beta * pc.ks * vt;
-        const Vec3 extra = (-beta * pc.kn * vn) * n + fdt;
-        fb += extra;
-        fm += fdt;
-        if (record) st.damping[k] = extra;
-      }
-      if constexpr (Generic) {
-        tqa += ra * fm.cross(n);
-        tqb += geo.rb * fm.cross(n);
-      } else {
-        const Vec3 mom = fm.cross(n);
-        tqa = ra * mom;
-        tqb = geo.rb * mom;
-      }
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlap = std::min(bad.overlap, k);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);

@@ -14,14 +14,6 @@ namespace asbal::dem {
 
 namespace {
 
-struct PairForce {
-  Vec3 fb, ta, tb, arm;
-};
-
-}  // namespace
-
-namespace {
-
 LaneBinderStep lane_step(const BinderConstants& b, const std::optional<rheology::BurgersPropagator>& exact,
                          double inc) {
   LaneBinderStep e;
@@ -131,25 +123,15 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
     h.set_geometry(k, n, geo.distance);
     out.flag[i] = kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0);
-    PairForce f{r.fn * n + r.fs, Vec3::Zero(), Vec3::Zero(), (geo.ra + geo.rb) * n};
-    Vec3 fm = r.fs;
-    Vec3 extra = Vec3::Zero();
-    if (in.damp && r.type == ContactType::TypeI) {
-      const Vec3 fdt = -beta * pc.ks * vt;
-      extra = (-beta * pc.kn * vn) * n + fdt;
-      f.fb += extra;
-      fm += fdt;
-    }
-    const Vec3 mom = fm.cross(n);
-    f.ta = geo.ra * mom;
-    f.tb = geo.rb * mom;
+    const PairForces f = pair_forces(r, n, vn, vt, pc, beta, geo.ra, geo.rb);
+    const Vec3 arm = (geo.ra + geo.rb) * n;
     for (int c = 0; c < 3; ++c) {
       out.fb[c][i] = f.fb[c];
       out.ta[c][i] = f.ta[c];
       out.tb[c][i] = f.tb[c];
-      out.extra[c][i] = extra[c];
+      out.extra[c][i] = f.damping[c];
     }
-    for (int c = 0; c < 3; ++c) out.arm[c][i] = f.arm[c];
+    for (int c = 0; c < 3; ++c) out.arm[c][i] = arm[c];
     out.overlap[i] = -geo.gap > s.set.overlap_limit * std::min(geo.ra, geo.rb) ? 1.0 : 0.0;
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
