@@ -51,7 +51,6 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
   const int* first = st.first.data();
   const int* partner = st.b.data();
   std::uint8_t* flag = st.flag.data();
-  AggregateArrays& agg = st.agg;
   for (int a = lo; a < hi; ++a) {
     sums.begin(a);
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
@@ -79,31 +78,13 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       const Vec3 vt = vrel - vn * n;
       const PairConstants& pc = constants[pair_index(sa, surf[b], za, size[b])];
 
-      ContactState cs;
-      const std::uint8_t was = flag[k];
-      if constexpr (Generic) {
-        cs = st.state(k);
-      } else if ((was & kInRange) && (was & kTypeMask)) {
-        const AggregateHistory h = agg.get(k);
-        cs.fn_agg = h.fn;
-        cs.fs_agg = h.fs;
-        cs.last_normal = h.normal;
-        cs.last_type = static_cast<ContactType>(was & kTypeMask);
-        if constexpr (Binder) {
-          const BinderHistory bh = st.binder.get(k);
-          cs.fn_bind = bh.fn;
-          cs.uk_n = bh.uk_n;
-          cs.fs_bind = bh.fs;
-          cs.uk_s = bh.uk_s;
-        }
-      }
+      ContactState cs = st.state(k);
       LawForces r;
       Vec3 fb, tqa, tqb;
       if constexpr (Generic) {
         geo.rel_velocity = vrel;
         const ContactResult res = law->update(geo, pc, dt, cs);
         r = {res.type, res.fn, res.fs, res.sliding};
-        st.set_state(k, cs);
         // the law's own moments, and the damping as pair_forces() adds it
         LawForces shearless = r;
         shearless.fn = 0;
@@ -115,15 +96,14 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
         if (Damp && record && r.type == ContactType::TypeI) st.damping[k] = damped.damping;
       } else {
         r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs);
-        agg.set_force(k, cs.fn_agg, cs.fs_agg);
-        if constexpr (Binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
         const PairForces f = pair_forces(r, n, vn, vt, pc, Damp ? beta : 0.0, ra, geo.rb);
         fb = f.fb;
         tqa = f.ta;
         tqb = f.tb;
         if (Damp && record && r.type == ContactType::TypeI) st.damping[k] = f.damping;
       }
-      agg.set_geometry(k, n, geo.distance);
+      st.set_state(k, cs);
+      st.agg.set_geometry(k, n, geo.distance);
       flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlap = std::min(bad.overlap, k);

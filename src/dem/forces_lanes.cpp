@@ -138,51 +138,49 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
 
   ElasticLaneOutput out;
   int current = -1;
-  {
-    const int k_lo = st.first[lo], k_hi = st.first[hi];
-    for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
-      const int n = std::min(kLanes, k_hi - k0);
-      for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
-        const int k = k0 + i;
-        const long a = pa[k], b = pb[k];
-        if (k + kLanes < k_hi) {  // the next run's partners, from memory while this one computes
-          const long c = pb[k + kLanes];
-          __builtin_prefetch(pos + 3 * c);
-          __builtin_prefetch(vel + 3 * c);
-          __builtin_prefetch(spin + 3 * c);
-          __builtin_prefetch(rad + c);
-        }
-        const int was = flag[k];
-        out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
-        const double ra = rad[a], rb = rad[b];
-        out.ra[i] = ra;
-        out.rb[i] = rb;
-        for (int c = 0; c < 3; ++c) {
-          out.d[c][i] = pos[3 * b + c] - pos[3 * a + c];
-          out.dv[c][i] = vel[3 * b + c] - vel[3 * a + c];
-          out.u[c][i] = rb * spin[3 * b + c] + ra * spin[3 * a + c];
-        }
+  const int k_lo = st.first[lo], k_hi = st.first[hi];
+  for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
+    const int n = std::min(kLanes, k_hi - k0);
+    for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
+      const int k = k0 + i;
+      const long a = pa[k], b = pb[k];
+      if (k + kLanes < k_hi) {  // the next run's partners, from memory while this one computes
+        const long c = pb[k + kLanes];
+        __builtin_prefetch(pos + 3 * c);
+        __builtin_prefetch(vel + 3 * c);
+        __builtin_prefetch(spin + 3 * c);
+        __builtin_prefetch(rad + c);
       }
-      kernel(in, s.set.overlap_limit, k0, n, out);
-      for (int i = 0; i < n; ++i) {
-        const int k = k0 + i;
-        if (out.redo[i] != 0) redo(i, k, out);
-        const int f = static_cast<int>(out.flag[i]);
-        flag[k] = static_cast<std::uint8_t>(f);
-        if (!(f & kInRange)) continue;
-        const int a = pa[k];
-        if (a != current) {
-          if (current >= 0) sums.end();
-          sums.begin(a);
-          current = a;
-        }
-        if (keep_damping && (f & kTypeMask) == static_cast<int>(ContactType::TypeI))
-          st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
-        if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
-        if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
-        sums.add(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]),
-                 Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]), Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
+      const int was = flag[k];
+      out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
+      const double ra = rad[a], rb = rad[b];
+      out.ra[i] = ra;
+      out.rb[i] = rb;
+      for (int c = 0; c < 3; ++c) {
+        out.d[c][i] = pos[3 * b + c] - pos[3 * a + c];
+        out.dv[c][i] = vel[3 * b + c] - vel[3 * a + c];
+        out.u[c][i] = rb * spin[3 * b + c] + ra * spin[3 * a + c];
       }
+    }
+    kernel(in, s.set.overlap_limit, k0, n, out);
+    for (int i = 0; i < n; ++i) {
+      const int k = k0 + i;
+      if (out.redo[i] != 0) redo(i, k, out);
+      const int f = static_cast<int>(out.flag[i]);
+      flag[k] = static_cast<std::uint8_t>(f);
+      if (!(f & kInRange)) continue;
+      const int a = pa[k];
+      if (a != current) {
+        if (current >= 0) sums.end();
+        sums.begin(a);
+        current = a;
+      }
+      if (keep_damping && (f & kTypeMask) == static_cast<int>(ContactType::TypeI))
+        st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
+      if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
+      if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
+      sums.add(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]),
+               Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]), Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
     }
   }
   if (current >= 0) sums.end();
