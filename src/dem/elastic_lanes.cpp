@@ -83,8 +83,9 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   const double coh_p = in.coh_p, coh_a = in.coh_a;
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
+  double any_redo = 0, trouble = 0;
 
-#pragma omp simd
+#pragma omp simd reduction(max : any_redo, trouble)
   for (int i = 0; i < n; ++i) {
     // nearest image (CellGeom::min_image)
     double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
@@ -128,6 +129,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     // a normal reversed within one step has no unique rotation: the caller redoes the pair
     const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
+    any_redo = std::max(any_redo, redo);
     out.old[0][i] = FN[i];
     out.old[1][i] = sx;
     out.old[2][i] = sy;
@@ -275,9 +277,14 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     out.arm[0][i] = rsum * nx;
     out.arm[1][i] = rsum * ny;
     out.arm[2][i] = rsum * nz;
-    out.overlap[i] = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
-    out.check[i] = fbx + fby + fbz + tax + tay + taz;
+    const double overlap = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
+    const double check = fbx + fby + fbz + tax + tay + taz;
+    out.overlap[i] = overlap;
+    out.check[i] = check;
+    trouble = std::max(trouble, inr * (overlap + (std::isfinite(check) ? 0.0 : 1.0)));
   }
+  out.any_redo = any_redo;
+  out.trouble = trouble;
 }
 
 }  // namespace

@@ -54,6 +54,8 @@ struct ElasticLaneOutput {
   // the history before (fn, fs, normal; binder fn, uk, fs, uk_s), for a redo
   alignas(64) double old[15][kLanes];
   alignas(64) double arm[3][kLanes]; // (Ra + Rb) n, the stress arm
+  double any_redo = 0;  // out: 1 if some lane is to be redone
+  double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
 };
 
 // Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as

@@ -161,6 +161,7 @@ void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
 double Engine::time_step() const { return impl_->dt(); }
 
 void Engine::Impl::step(double dt, const ServoTargets& targets) {
+  stress_due = record || targets.any();
   update_neighbours();
   contact_forces(dt);
   move(dt);

@@ -36,6 +36,9 @@ struct Engine::Impl {
   // This cycle keeps what only the outputs read (the damping part of each contact force): the last
   // cycle of each cycle() call and those a progress report follows.
   bool record = true;
+  // This cycle measures the stress: a recording cycle, or one the servo follows (s.stress otherwise
+  // keeps the last measured value, as nothing reads it before the next measuring cycle).
+  bool stress_due = true;
 
   std::vector<std::vector<Deferred>> deferred;
   std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order

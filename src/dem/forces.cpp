@@ -38,7 +38,7 @@ template <bool Generic, bool Binder, bool Damp>
 void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  PairSums sums(p, st, lo, deferred[t], stress_parts.data());
+  PairSums sums(p, st, lo, deferred[t], stress_due ? stress_parts.data() : nullptr);
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   const double limit = s.set.overlap_limit;
@@ -189,6 +189,7 @@ void Engine::Impl::contact_forces(double dt) {
     throw NumericalError(what, s.cycle + 1, a, contact);
   }
 
+  if (!stress_due) return;
   double sum[9] = {};
   for (const auto& part : stress_parts)
     for (int i = 0; i < 9; ++i) sum[i] += part[i];

@@ -36,7 +36,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const PairConstants& pc = constants[lane_pair];
   const bool binder = pc.binder_n.active() || pc.binder_s.active();
   const bool exact = pc.integration == BinderIntegration::Exact;
-  PairSums sums(p, st, lo, deferred[t], stress_parts.data());
+  PairSums sums(p, st, lo, deferred[t], stress_due ? stress_parts.data() : nullptr);
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   ElasticLaneInput in{};
@@ -163,24 +163,32 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       }
     }
     kernel(in, s.set.overlap_limit, k0, n, out);
+    if (out.any_redo != 0)
+      for (int i = 0; i < n; ++i)
+        if (out.redo[i] != 0) redo(i, k0 + i, out);
+    if (out.trouble != 0 || out.any_redo != 0)
+      for (int i = 0; i < n; ++i) {
+        if (out.flag[i] == 0) continue;
+        if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k0 + i);
+        if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k0 + i);
+      }
+    for (int i = 0; i < n; ++i) flag[k0 + i] = static_cast<std::uint8_t>(out.flag[i]);
+    if (keep_damping)
+      for (int i = 0; i < n; ++i)
+        if ((flag[k0 + i] & kTypeMask) == static_cast<int>(ContactType::TypeI))
+          st.damping[k0 + i] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
     for (int i = 0; i < n; ++i) {
       const int k = k0 + i;
-      if (out.redo[i] != 0) redo(i, k, out);
-      const int f = static_cast<int>(out.flag[i]);
-      flag[k] = static_cast<std::uint8_t>(f);
-      if (!(f & kInRange)) continue;
+      if (out.flag[i] == 0) continue;
       const int a = pa[k];
       if (a != current) {
         if (current >= 0) sums.end();
         sums.begin(a);
         current = a;
       }
-      if (keep_damping && (f & kTypeMask) == static_cast<int>(ContactType::TypeI))
-        st.damping[k] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
-      if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k);
-      if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k);
-      sums.add(pb[k], Vec3(out.fb[0][i], out.fb[1][i], out.fb[2][i]), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]),
-               Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]), Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
+      const Vec3 fb(out.fb[0][i], out.fb[1][i], out.fb[2][i]);
+      if (stress_due) sums.stress(fb, Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
+      sums.forces(pb[k], fb, Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]));
     }
   }
   if (current >= 0) sums.end();

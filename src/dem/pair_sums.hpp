@@ -1,7 +1,7 @@
 // The sums of one thread's pass over its particles a ∈ [lo, hi): each contact's force and moments
 // go to its two particles, every particle adding its contacts in (a, b) order (the order one thread
 // would use), and the stress goes to the partial sum of a's block of kBlock particles (unless the
-// caller sums the stress itself: stress = nullptr). A particle
+// stress is not due: stress = nullptr). A particle
 // whose first listed partner lies below lo has its sum begun by an earlier thread: its
 // contributions are deferred and added after the loop, in thread order.
 #pragma once
@@ -43,9 +43,12 @@ class PairSums {
 
   // Force fb on b (−fb on a), moments ta on a and tb on b, stress arm from a to b.
   void add(int b, const Vec3& fb, const Vec3& ta, const Vec3& tb, const Vec3& arm) {
+    if (stress_) stress(fb, arm);
+    forces(b, fb, ta, tb);
+  }
+  void stress(const Vec3& fb, const Vec3& arm) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) sum_[3 * i + j] += fb[i] * arm[j];
-    forces(b, fb, ta, tb);
   }
 
   void forces(int b, const Vec3& fb, const Vec3& ta, const Vec3& tb) {
@@ -55,7 +58,7 @@ class PairSums {
     } else {
       later_.push_back({a_, -fb, ta});
     }
-    if (bfirst_[b] >= lo_) {
+    if (lo_ == 0 || bfirst_[b] >= lo_) {
       force_[b] += fb;
       torque_[b] += tb;
     } else {
