@@ -130,13 +130,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
     any_redo = std::max(any_redo, redo);
-    out.old[0][i] = FN[i];
-    out.old[1][i] = sx;
-    out.old[2][i] = sy;
-    out.old[3][i] = sz;
-    out.old[4][i] = ox;
-    out.old[5][i] = oy;
-    out.old[6][i] = oz;
+    const double fn0 = FN[i], d0 = DI[i];
     double fx = turn ? rx : sx;
     double fy = turn ? ry : sy;
     double fz = turn ? rz : sz;
@@ -144,33 +138,27 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     fy = last != 0 ? fy : 0.0;
     fz = last != 0 ? fz : 0.0;
     double gn = 0, gu = 0, gx = 0, gy = 0, gz = 0, hx = 0, hy = 0, hz = 0;  // binder fn, uk_n, fs, uk_s
+    double bf0 = 0, bu0 = 0, gx0 = 0, gy0 = 0, gz0 = 0, hx0 = 0, hy0 = 0, hz0 = 0;  // (as stored)
     if constexpr (binder) {
       const double was = last != 0 ? 1.0 : 0.0;
-      gn = was != 0 ? BF[i] : 0.0;
-      gu = was != 0 ? BU[i] : 0.0;
-      const double x0 = BX[i], y0 = BY[i], z0 = BZ[i], u0 = KX[i], v0 = KY[i], w0 = KZ[i];
-      out.old[7][i] = BF[i];
-      out.old[8][i] = BU[i];
-      out.old[9][i] = x0;
-      out.old[10][i] = y0;
-      out.old[11][i] = z0;
-      out.old[12][i] = u0;
-      out.old[13][i] = v0;
-      out.old[14][i] = w0;
-      double x1 = x0, y1 = y0, z1 = z0, u1 = u0, v1 = v0, w1 = w0;
+      gx0 = BX[i], gy0 = BY[i], gz0 = BZ[i], hx0 = KX[i], hy0 = KY[i], hz0 = KZ[i];
+      bf0 = BF[i], bu0 = BU[i];
+      gn = was != 0 ? bf0 : 0.0;
+      gu = was != 0 ? bu0 : 0.0;
+      double x1 = gx0, y1 = gy0, z1 = gz0, u1 = hx0, v1 = hy0, w1 = hz0;
       turning.apply(x1, y1, z1);
       turning.apply(u1, v1, w1);
-      const bool tb = nonzero(x0, y0, z0) * moved > 0, tk = nonzero(u0, v0, w0) * moved > 0;
-      gx = was != 0 ? (tb ? x1 : x0) : 0.0;
-      gy = was != 0 ? (tb ? y1 : y0) : 0.0;
-      gz = was != 0 ? (tb ? z1 : z0) : 0.0;
-      hx = was != 0 ? (tk ? u1 : u0) : 0.0;
-      hy = was != 0 ? (tk ? v1 : v0) : 0.0;
-      hz = was != 0 ? (tk ? w1 : w0) : 0.0;
+      const bool tb = nonzero(gx0, gy0, gz0) * moved > 0, tk = nonzero(hx0, hy0, hz0) * moved > 0;
+      gx = was != 0 ? (tb ? x1 : gx0) : 0.0;
+      gy = was != 0 ? (tb ? y1 : gy0) : 0.0;
+      gz = was != 0 ? (tb ? z1 : gz0) : 0.0;
+      hx = was != 0 ? (tk ? u1 : hx0) : 0.0;
+      hy = was != 0 ? (tk ? v1 : hy0) : 0.0;
+      hz = was != 0 ? (tk ? w1 : hz0) : 0.0;
     }
 
     // Type I: the linear springs (Type II and None: no aggregate force)
-    double fn = last == 2 ? FN[i] - kn * vn * dt : kn * (-gap);
+    double fn = last == 2 ? fn0 - kn * vn * dt : kn * (-gap);
     fx -= ks_dt * tx;
     fy -= ks_dt * ty;
     fz -= ks_dt * tz;
@@ -227,28 +215,30 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
       sx1 = nopos ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = nopos ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = nopos ? 0.0 : (scale ? fz + gz : sz1);
-      BF[i] = gn;
-      BU[i] = gu;
-      BX[i] = gx;
-      BY[i] = gy;
-      BZ[i] = gz;
-      KX[i] = hx;
-      KY[i] = hy;
-      KZ[i] = hz;
+      const bool kept = redo != 0;  // a redone pair's history stays for the redo
+      BF[i] = kept ? bf0 : gn;
+      BU[i] = kept ? bu0 : gu;
+      BX[i] = kept ? gx0 : gx;
+      BY[i] = kept ? gy0 : gy;
+      BZ[i] = kept ? gz0 : gz;
+      KX[i] = kept ? hx0 : hx;
+      KY[i] = kept ? hy0 : hy;
+      KZ[i] = kept ? hz0 : hz;
     } else {
       sx1 = fx;
       sy1 = fy;
       sz1 = fz;
     }
 
-    FN[i] = fn;
-    FX[i] = fx;
-    FY[i] = fy;
-    FZ[i] = fz;
-    NX[i] = nx;
-    NY[i] = ny;
-    NZ[i] = nz;
-    DI[i] = dist;
+    const bool kept = redo != 0;
+    FN[i] = kept ? fn0 : fn;
+    FX[i] = kept ? sx : fx;
+    FY[i] = kept ? sy : fy;
+    FZ[i] = kept ? sz : fz;
+    NX[i] = kept ? ox : nx;
+    NY[i] = kept ? oy : ny;
+    NZ[i] = kept ? oz : nz;
+    DI[i] = kept ? d0 : dist;
     const double type = none != 0 ? 0.0 : (typeI != 0 ? 2.0 : 1.0);
     out.flag[i] = inr != 0 ? 4.0 + type + sliding : 0.0;
 

@@ -50,9 +50,8 @@ struct ElasticLaneOutput {
   alignas(64) double ta[3][kLanes], tb[3][kLanes];
   alignas(64) double extra[3][kLanes];  // the damping part of fb
   alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
-  alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the law
-  // the history before (fn, fs, normal; binder fn, uk, fs, uk_s), for a redo
-  alignas(64) double old[15][kLanes];
+  alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the
+                                     // law (the pair's history is left as it was)
   alignas(64) double arm[3][kLanes]; // (Ra + Rb) n, the stress arm
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite

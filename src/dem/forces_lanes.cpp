@@ -107,17 +107,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     const Vec3 vrel = (p.vel[b] - p.vel[a]) + affine_velocity(rate, d) - (geo.rb * p.spin[b] + geo.ra * p.spin[a]).cross(n);
     const double vn = dot3(vrel, n);
     const Vec3 vt = vrel - vn * n;
-    ContactState cs;
-    cs.fn_agg = out.old[0][i];
-    cs.fs_agg = Vec3(out.old[1][i], out.old[2][i], out.old[3][i]);
-    cs.last_normal = Vec3(out.old[4][i], out.old[5][i], out.old[6][i]);
-    cs.last_type = static_cast<ContactType>(static_cast<int>(out.last[i]));
-    if (binder) {
-      cs.fn_bind = out.old[7][i];
-      cs.uk_n = out.old[8][i];
-      cs.fs_bind = Vec3(out.old[9][i], out.old[10][i], out.old[11][i]);
-      cs.uk_s = Vec3(out.old[12][i], out.old[13][i], out.old[14][i]);
-    }
+    ContactState cs = st.state(k);
     const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs) : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
     if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});

@@ -6,7 +6,9 @@
 // damping (whose moment the general path forms in two parts) to 1e-12 of the particle radius.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "dem/bench.hpp"
 #include "test_engine_support.hpp"
@@ -82,6 +84,46 @@ TEST(Lanes, Asbal1995BinderMatchTheGeneralLawBitwise) { compare(BenchMode::Asbal
 TEST(Lanes, ExactBinderMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Binder, true); }
 TEST(Lanes, CohesiveDryMatchTheGeneralLawBitwise) { compare(BenchMode::Elastic, false, true); }
 TEST(Lanes, CohesiveBinderMatchTheGeneralLawBitwise) { compare(BenchMode::Binder, false, true); }
+
+// A contact whose centre line turns over within one step (b passes through a): the stored shear has no
+// unique rotation, and the vector loop hands the pair back to the general law.
+TEST(Lanes, ReversedNormalIsRedoneByTheGeneralLaw) {
+  Packing p;
+  p.cell = Vec3(0.05, 0.05, 0.05);
+  p.pos = {Vec3(0.02, 0.02, 0.02), Vec3(0.0255, 0.02, 0.02)};  // m: overlap 0.5 mm along +x
+  p.radius = {0.003, 0.003};
+  std::vector<EngineState> ends;
+  for (bool general : {false, true}) {
+    Engine e = bench_engine(p, BenchMode::Binder);
+    e.set_damping(0, 0, false, false);  // (bitwise: see above)
+    if (general) e.set_contact_law(std::make_shared<GeneralPath>());
+    e.set_velocity(1, Vec3(0, 0.2, 0.1), Vec3::Zero());  // m/s: a shear history forms
+    e.cycle(3);
+    EngineState st = e.capture();
+    ASSERT_EQ(st.c.size(), 1);
+    ASSERT_GT(st.c.state[0].fs_agg.norm(), 0);
+    st.p.pos[0] = Vec3(0.02, 0.02, 0.02);  // the same overlap along −x, exactly
+    st.p.pos[1] = Vec3(0.0145, 0.02, 0.02);
+    st.c.state[0].last_normal = Vec3(1, 0, 0);
+    e.restore(st);
+    e.cycle(2);
+    ends.push_back(e.capture());
+  }
+  const EngineState &fast = ends[0], &slow = ends[1];
+  ASSERT_EQ(fast.c.size(), 1);
+  ASSERT_EQ(slow.c.size(), 1);
+  EXPECT_LT(fast.c.state[0].last_normal.x(), 0);  // the contact went on with the reversed normal
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(fast.p.pos[i], slow.p.pos[i]) << "particle " << i;
+    EXPECT_EQ(fast.p.vel[i], slow.p.vel[i]) << "particle " << i;
+    EXPECT_EQ(fast.p.spin[i], slow.p.spin[i]) << "particle " << i;
+  }
+  EXPECT_EQ(fast.c.state[0].fn_agg, slow.c.state[0].fn_agg);
+  EXPECT_EQ(fast.c.state[0].fs_agg, slow.c.state[0].fs_agg);
+  EXPECT_EQ(fast.c.state[0].fs_bind, slow.c.state[0].fs_bind);
+  EXPECT_EQ(fast.c.state[0].uk_s, slow.c.state[0].uk_s);
+  EXPECT_TRUE(std::isfinite(fast.c.state[0].fs_agg.norm()));
+}
 
 }  // namespace
 }  // namespace asbal::dem
