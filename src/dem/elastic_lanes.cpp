@@ -55,7 +55,7 @@ inline void binder_step(const LaneBinderStep& e, double v, double& f, double& k)
   k = e.active != 0 ? nk : 0.0;
 }
 
-template <LaneBinder B>
+template <LaneBinder B, bool Cohesive>
 __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, double limit, int k0, int n,
                                                  ElasticLaneOutput& out) {
   constexpr bool binder = B != LaneBinder::None;
@@ -197,8 +197,10 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
 
     // Mohr–Coulomb
     double fs_max = typeI != 0 ? mu1 * ft : mu2 * ft;
-    fs_max = typeI * coh_p != 0 ? fs_max + coh_p * dry_area(ra, rb, dist) : fs_max;
-    fs_max = coh_a * rsum != 0 ? fs_max + coh_a * binder_area(ra, rb, lmin) : fs_max;  // (a lane condition)
+    if constexpr (Cohesive) {  // (without cohesion both sums below leave fs_max as it is)
+      fs_max = typeI * coh_p != 0 ? fs_max + coh_p * dry_area(ra, rb, dist) : fs_max;
+      fs_max = coh_a * rsum != 0 ? fs_max + coh_a * binder_area(ra, rb, lmin) : fs_max;  // (a lane condition)
+    }
     const double f2 = sx1 * sx1 + sy1 * sy1 + sz1 * sz1;
     const bool nopos = !(fs_max > 0);
     const bool scale = (nopos ? 0.0 : (f2 > fs_max * fs_max ? 1.0 : 0.0)) != 0;
@@ -281,17 +283,26 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
 
 ASBAL_LANE_CLONES
 void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  lanes<LaneBinder::None>(in, limit, k0, n, out);
+  if (in.coh_p != 0 || in.coh_a != 0)
+    lanes<LaneBinder::None, true>(in, limit, k0, n, out);
+  else
+    lanes<LaneBinder::None, false>(in, limit, k0, n, out);
 }
 
 ASBAL_LANE_CLONES
 void exact_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  lanes<LaneBinder::Exact>(in, limit, k0, n, out);
+  if (in.coh_p != 0 || in.coh_a != 0)
+    lanes<LaneBinder::Exact, true>(in, limit, k0, n, out);
+  else
+    lanes<LaneBinder::Exact, false>(in, limit, k0, n, out);
 }
 
 ASBAL_LANE_CLONES
 void asbal1995_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  lanes<LaneBinder::Asbal1995>(in, limit, k0, n, out);
+  if (in.coh_p != 0 || in.coh_a != 0)
+    lanes<LaneBinder::Asbal1995, true>(in, limit, k0, n, out);
+  else
+    lanes<LaneBinder::Asbal1995, false>(in, limit, k0, n, out);
 }
 
 }  // namespace asbal::dem
