@@ -37,6 +37,10 @@ struct BinGrid {
   // Calls f(bin) once for every bin that can hold a particle within `range` of x (range ≤ width).
   template <class F>
   void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
+  // The same with at least 3 bins along each axis, as f(bin, offset): offset is what takes the
+  // bin's particles to their image near x (periods and the shear step).
+  template <class F>
+  void for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
 };
 
 struct PairList {
@@ -86,6 +90,32 @@ void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, 
     nb = static_cast<int>(std::unique(bins.begin(), bins.begin() + nb) - bins.begin());
   }
   for (int k = 0; k < nb; ++k) f(bins[k]);
+}
+
+template <class F>
+void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
+  const auto period = [](int i, int m) { return i >= 0 ? i / m : -((m - 1 - i) / m); };
+  const double step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
+  const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
+  const int y1 = static_cast<int>(std::floor((x.y() + range) / width.y()));
+  const int z0 = static_cast<int>(std::floor((x.z() - range) / width.z()));
+  const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
+  for (int iy = y0; iy <= y1; ++iy) {
+    const int ky = period(iy, n[1]);  // rows beyond the y faces are seen through the shear step
+    const double shift = -ky * step;
+    const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
+    const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
+    const int ry = iy - ky * n[1];
+    for (int iz = z0; iz <= z1; ++iz) {
+      const int kz = period(iz, n[2]);
+      const int rz = iz - kz * n[2];
+      for (int ix = x0; ix <= x1; ++ix) {
+        const int kx = period(ix, n[0]);
+        f((rz * n[1] + ry) * n[0] + (ix - kx * n[0]),
+          Vec3(kx * g.L.x() + ky * step, ky * g.L.y(), kz * g.L.z()));
+      }
+    }
+  }
 }
 
 }  // namespace asbal::dem

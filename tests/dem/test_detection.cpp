@@ -24,22 +24,27 @@ LminTable uniform_lmin(double l) {
   return t;
 }
 
-// All images tried explicitly (no nearest-image arithmetic shared with the engine); plain doubles
-// keep it quick in unoptimised sanitizer builds.
+// The centre distance of a and b's nearest image, all images tried explicitly (no nearest-image
+// arithmetic shared with the engine); plain doubles keep it quick in unoptimised sanitizer builds.
+double image_distance(const Particles& p, const CellGeom& g, int a, int b) {
+  const double Lx = g.L.x(), Ly = g.L.y(), Lz = g.L.z(), st = g.step;
+  const double dx0 = p.pos[b][0] - p.pos[a][0], dy0 = p.pos[b][1] - p.pos[a][1], dz0 = p.pos[b][2] - p.pos[a][2];
+  double best = 1e300;
+  for (int iy = -1; iy <= 1; ++iy)
+    for (int ix = -2; ix <= 2; ++ix)  // the step can need a second x image
+      for (int iz = -1; iz <= 1; ++iz) {
+        const double dx = dx0 + ix * Lx + iy * st, dy = dy0 + iy * Ly, dz = dz0 + iz * Lz;
+        best = std::min(best, dx * dx + dy * dy + dz * dz);
+      }
+  return std::sqrt(best);
+}
+
 std::set<std::pair<int, int>> all_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g) {
   std::set<std::pair<int, int>> out;
-  const double Lx = g.L.x(), Ly = g.L.y(), Lz = g.L.z(), st = g.step;
   for (int a = 0; a < p.size(); ++a)
     for (int b = a + 1; b < p.size(); ++b) {
-      const double dx0 = p.pos[b][0] - p.pos[a][0], dy0 = p.pos[b][1] - p.pos[a][1], dz0 = p.pos[b][2] - p.pos[a][2];
-      double best = 1e300;
-      for (int iy = -1; iy <= 1; ++iy)
-        for (int ix = -2; ix <= 2; ++ix)  // the step can need a second x image
-          for (int iz = -1; iz <= 1; ++iz) {
-            const double dx = dx0 + ix * Lx + iy * st, dy = dy0 + iy * Ly, dz = dz0 + iz * Lz;
-            best = std::min(best, dx * dx + dy * dy + dz * dz);
-          }
-      if (within_contact_range(std::sqrt(best), p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1]))
+      const double best = image_distance(p, g, a, b);
+      if (within_contact_range(best, p.radius[a], p.radius[b], lmin[p.surf_type[a] - 1][p.surf_type[b] - 1]))
         out.insert({a, b});
     }
   return out;
@@ -124,6 +129,46 @@ TEST(Detection, CellListEqualsAllPairsOn100DenseConfigurations) {
     total += static_cast<long>(expected.size());
   }
   EXPECT_GT(total, testing::kSanitized ? 100 * 50 : 100 * 150);  // dense: over one contact per particle
+}
+
+// With a skin the list is the Verlet list: every pair within reach + skin (to rounding), none beyond;
+// at least 3 boxes along each axis (each box's periodic image found once, no nearest-image search).
+TEST(Detection, VerletListWithSkinEqualsAllPairsWithinReachPlusSkin) {
+  testing::TestRng rng{777};
+  long listed = 0;
+  const int trials = testing::kSanitized ? 10 : 40;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Vec3 L(9 + 8 * rng(), 9 + 8 * rng(), 9 + 8 * rng());
+    const CellGeom g{L, (rng() - 0.5) * 3 * L.x()};
+    Particles p;
+    const int n = static_cast<int>(150 + 100 * rng());
+    for (int i = 0; i < n; ++i) add(p, Vec3(rng() * L.x(), rng() * L.y(), rng() * L.z()), rng() < 0.3 ? 1.0 : 0.6,
+                                    1 + static_cast<int>(2 * rng()));
+    LminTable lmin = uniform_lmin(0);
+    lmin[0][0] = 0.2;
+    const double skin = 0.3;
+    BinGrid grid;
+    PairList pairs;
+    find_contact_pairs(p, lmin, g, 1 + trial % 2, grid, pairs, skin);
+    const auto got = as_set(pairs);
+    ASSERT_EQ(got.size(), pairs.size());
+    for (int a = 0; a < p.size(); ++a)
+      for (int b = a + 1; b < p.size(); ++b) {
+        const double rsum = p.radius[a] + p.radius[b];
+        const double reach = rsum + lmin[p.surf_type[a] - 1][p.surf_type[b] - 1] + kGapTolerance * rsum + skin;
+        const double d = image_distance(p, g, a, b);
+        if (d < reach * (1 - 1e-12)) {
+          ASSERT_TRUE(got.count({a, b})) << "trial " << trial << ": pair " << a << " " << b << " at " << d;
+        }
+        if (d > reach * (1 + 1e-12)) {
+          ASSERT_FALSE(got.count({a, b})) << "trial " << trial << ": pair " << a << " " << b << " at " << d;
+        }
+      }
+    for (std::size_t i = 1; i < pairs.size(); ++i)
+      ASSERT_TRUE(std::make_pair(pairs.a[i - 1], pairs.b[i - 1]) < std::make_pair(pairs.a[i], pairs.b[i]));
+    listed += static_cast<long>(pairs.size());
+  }
+  EXPECT_GT(listed, trials * 200);
 }
 
 TEST(Detection, CellTooSmallIsAnError) {
