@@ -36,7 +36,6 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const PairConstants& pc = constants[lane_pair];
   const bool binder = pc.binder_n.active() || pc.binder_s.active();
   const bool exact = pc.integration == BinderIntegration::Exact;
-  PairSums sums(p, st, lo, deferred[t], stress_due ? stress_parts.data() : nullptr);
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   ElasticLaneInput in{};
@@ -126,8 +125,30 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
 
+  // The sums as PairSums does them, held in locals (registers) across a particle's pairs.
+  double* force = p.force.data()->data();
+  double* torque = p.torque.data()->data();
+  const int* bfirst = st.bfirst.data();
+  std::vector<Deferred>& later = deferred[t];
+  const bool all_own = lo == 0;
+  bool own = true;
+  int current = -1, block = -1;
+  double fax = 0, fay = 0, faz = 0, tax = 0, tay = 0, taz = 0;
+  double sxx[3] = {}, syy[3] = {}, szz[3] = {};  // rows of the block's stress sum
+  const auto finish_particle = [&] {
+    if (current < 0 || !own) return;
+    force[3 * current] = fax, force[3 * current + 1] = fay, force[3 * current + 2] = faz;
+    torque[3 * current] = tax, torque[3 * current + 1] = tay, torque[3 * current + 2] = taz;
+  };
+  const auto store_stress = [&] {
+    std::array<double, 9>& part = stress_parts[block];
+    for (int j = 0; j < 3; ++j) {
+      part[j] = sxx[j], part[3 + j] = syy[j], part[6 + j] = szz[j];
+      sxx[j] = syy[j] = szz[j] = 0;
+    }
+  };
+
   ElasticLaneOutput out;
-  int current = -1;
   const int k_lo = st.first[lo], k_hi = st.first[hi];
   for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
     const int n = std::min(kLanes, k_hi - k0);
@@ -172,17 +193,42 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       if (out.flag[i] == 0) continue;
       const int a = pa[k];
       if (a != current) {
-        if (current >= 0) sums.end();
-        sums.begin(a);
+        finish_particle();
+        if (stress_due && a / kBlock != block) {
+          if (block >= 0) store_stress();
+          block = a / kBlock;
+        }
         current = a;
+        own = all_own || bfirst[a] >= lo;
+        fax = force[3 * a], fay = force[3 * a + 1], faz = force[3 * a + 2];
+        tax = torque[3 * a], tay = torque[3 * a + 1], taz = torque[3 * a + 2];
       }
-      const Vec3 fb(out.fb[0][i], out.fb[1][i], out.fb[2][i]);
-      if (stress_due) sums.stress(fb, Vec3(out.arm[0][i], out.arm[1][i], out.arm[2][i]));
-      sums.forces(pb[k], fb, Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i]), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i]));
+      const double fbx = out.fb[0][i], fby = out.fb[1][i], fbz = out.fb[2][i];
+      if (stress_due) {
+        const double arm[3] = {out.arm[0][i], out.arm[1][i], out.arm[2][i]};
+        for (int j = 0; j < 3; ++j) {
+          sxx[j] += fbx * arm[j];
+          syy[j] += fby * arm[j];
+          szz[j] += fbz * arm[j];
+        }
+      }
+      if (own) {
+        fax -= fbx, fay -= fby, faz -= fbz;
+        tax += out.ta[0][i], tay += out.ta[1][i], taz += out.ta[2][i];
+      } else {
+        later.push_back({a, -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
+      }
+      const long b = pb[k];
+      if (all_own || bfirst[b] >= lo) {
+        force[3 * b] += fbx, force[3 * b + 1] += fby, force[3 * b + 2] += fbz;
+        torque[3 * b] += out.tb[0][i], torque[3 * b + 1] += out.tb[1][i], torque[3 * b + 2] += out.tb[2][i];
+      } else {
+        later.push_back({static_cast<int>(b), Vec3(fbx, fby, fbz), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i])});
+      }
     }
   }
-  if (current >= 0) sums.end();
-  sums.finish();
+  finish_particle();
+  if (stress_due && block >= 0) store_stress();
 }
 
 }  // namespace asbal::dem
