@@ -10,12 +10,6 @@
 
 namespace asbal::dem {
 
-#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define ASBAL_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define ASBAL_LANE_CLONES
-#endif
-
 namespace {
 
 // One vector of the history turned from the old normal o to n (NormalRotation, not flipped).

@@ -8,6 +8,14 @@
 
 #include <cstdint>
 
+// Clones of a vector loop for the widest units the processor has (files built with
+// -ffp-contract=off, src/CMakeLists.txt, so that every clone rounds alike).
+#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define ASBAL_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define ASBAL_LANE_CLONES
+#endif
+
 namespace asbal::dem {
 
 inline constexpr int kLanes = 64;  // pairs per run

@@ -1,14 +1,85 @@
 // MOTION of the flowchart: central differences for translation and rotation (velocities at half
 // steps) with mass-proportional damping on the fluctuating velocities; the cell follows
 // L ← L(1 + ė_ii Δt) and the particles are wrapped into the new cell as they move.
+#include <omp.h>
+
+#include <algorithm>
 #include <climits>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "dem/elastic_lanes.hpp"
 #include "dem/engine_impl.hpp"
 
 namespace asbal::dem {
+
+namespace {
+
+// The motion of particles [lo, hi) none of which is fixed, in 3-D, written for the vector units as
+// the general loop below does it (the same operations in the same order; the wrap as selections,
+// which leave a point inside the cell as it is). bad: 1 if some particle's step is not finite or
+// longer than its radius.
+struct FreeMotion {
+  double *pos, *vel, *spin, *moved, *disp, *rot_save, *rotation;
+  const double *force, *torque, *mass, *inertia, *radius, *rate;
+  double gx, gy, gz, dt, lo, hi;
+  CellGeom next;
+};
+
+ASBAL_LANE_CLONES
+void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& bad) {
+  double* __restrict X = m.pos;
+  double* __restrict V = m.vel;
+  double* __restrict W = m.spin;
+  double* __restrict MV = m.moved;
+  double* __restrict DS = m.disp;
+  double* __restrict RS = m.rot_save;
+  double* __restrict RT = m.rotation;
+  const double* __restrict F = m.force;
+  const double* __restrict T = m.torque;
+  const double r0 = m.rate[0], r1 = m.rate[1], r2 = m.rate[2], r3x2 = 2.0 * m.rate[3];
+  const double dt = m.dt, lo = m.lo, hi = m.hi, gx = m.gx, gy = m.gy, gz = m.gz;
+  const double Lx = m.next.L.x(), Ly = m.next.L.y(), Lz = m.next.L.z(), step = m.next.step;
+  double worst = 0, reach = 0;
+#pragma omp simd reduction(max : worst, reach)
+  for (int i = i0; i < i1; ++i) {
+    const double ms = m.mass[i];
+    const double fx = F[3 * i] + ms * gx, fy = F[3 * i + 1] + ms * gy, fz = F[3 * i + 2] + ms * gz;
+    const double im = dt / ms, ii = dt / m.inertia[i];
+    const double vx = (V[3 * i] * lo + fx * im) * hi, vy = (V[3 * i + 1] * lo + fy * im) * hi,
+                 vz = (V[3 * i + 2] * lo + fz * im) * hi;
+    const double wx = (W[3 * i] * lo + T[3 * i] * ii) * hi, wy = (W[3 * i + 1] * lo + T[3 * i + 1] * ii) * hi,
+                 wz = (W[3 * i + 2] * lo + T[3 * i + 2] * ii) * hi;
+    V[3 * i] = vx, V[3 * i + 1] = vy, V[3 * i + 2] = vz;
+    W[3 * i] = wx, W[3 * i + 1] = wy, W[3 * i + 2] = wz;
+    const double ux = vx * dt, uy = vy * dt, uz = vz * dt, qx = wx * dt, qy = wy * dt, qz = wz * dt;
+    const double r = m.radius[i];
+    const double nonfinite = std::isfinite(ux + uy + uz + qx + qy + qz) ? 0.0 : 1.0;
+    const double far = ux * ux + uy * uy + uz * uz > r * r ? 1.0 : 0.0;
+    worst = std::max(worst, std::max(nonfinite, far));
+    const double mx = MV[3 * i] + ux, my = MV[3 * i + 1] + uy, mz = MV[3 * i + 2] + uz;
+    MV[3 * i] = mx, MV[3 * i + 1] = my, MV[3 * i + 2] = mz;
+    reach = std::max(reach, mx * mx + my * my + mz * mz);
+    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
+    double x = x0 + (ux + (r0 * x0 + r3x2 * y0) * dt);
+    double y = y0 + (uy + (r1 * y0) * dt);
+    double z = z0 + (uz + (r2 * z0) * dt);
+    const double ky = std::floor(y / Ly);  // CellGeom::wrap
+    y = ky != 0 ? y - ky * Ly : y;
+    x = ky != 0 ? x - ky * step : x;
+    x -= std::floor(x / Lx) * Lx;
+    z -= std::floor(z / Lz) * Lz;
+    X[3 * i] = x, X[3 * i + 1] = y, X[3 * i + 2] = z;
+    DS[3 * i] += ux, DS[3 * i + 1] += uy, DS[3 * i + 2] += uz;
+    RS[3 * i] += qx, RS[3 * i + 1] += qy, RS[3 * i + 2] += qz;
+    RT[3 * i] += qx, RT[3 * i + 1] += qy, RT[3 * i + 2] += qz;
+  }
+  moved2_max = std::max(moved2_max, reach);
+  bad = std::max(bad, worst);
+}
+
+}  // namespace
 
 void Engine::Impl::move(double dt) {
   Particles& p = s.p;
@@ -28,9 +99,30 @@ void Engine::Impl::move(double dt) {
   const Vec3 gravity = st.gravity;
   const bool two_d = st.two_d;
 
+  const bool free = !two_d && std::none_of(p.fixed.begin(), p.fixed.end(), [](std::uint8_t f) { return f != 0; });
+  if (free) {
+    const FreeMotion fm{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), moved->data(),
+                        p.disp_since_save.data()->data(), p.rot_since_save.data()->data(), p.rotation.data()->data(),
+                        p.force.data()->data(), p.torque.data()->data(), p.mass.data(), p.inertia.data(),
+                        p.radius.data(), rate, gravity.x(), gravity.y(), gravity.z(), dt, lo, hi, next};
+    double bad = 0;
+#pragma omp parallel num_threads(threads) reduction(max : moved2_max, bad)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      move_free(fm, static_cast<int>(static_cast<long>(np) * t / nt), static_cast<int>(static_cast<long>(np) * (t + 1) / nt),
+                moved2_max, bad);
+    }
+    if (bad != 0)  // find the first particle in trouble, as the general loop does
+      for (int i = 0; i < np && bad_nan == INT_MAX && bad_move == INT_MAX; ++i) {
+        const Vec3 du = p.vel[i] * dt, dr = p.spin[i] * dt;
+        if (!std::isfinite(du.x() + du.y() + du.z() + dr.x() + dr.y() + dr.z())) bad_nan = i;
+        else if (dot3(du, du) > p.radius[i] * p.radius[i]) bad_move = i;
+      }
+  }
+
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move) \
     reduction(max : moved2_max)
-  for (int i = 0; i < np; ++i) {
+  for (int i = 0; i < (free ? 0 : np); ++i) {
     const double m = p.mass[i];
     const Vec3 f = p.force[i] + m * gravity;
     const Vec3& t = p.torque[i];
