@@ -48,10 +48,11 @@ struct PairList {
   std::size_t size() const { return a.size(); }
 };
 
-// Every pair within contact range (gap ≤ Lmin of the pair's surface types + tolerance) plus `skin`.
+// Every pair within contact range (gap ≤ Lmin of the pair's surface types + tolerance) plus `skin`;
+// `expected`: about how many there will be (room is made for them at once).
 // Throws std::runtime_error if an edge of the cell is not more than twice the largest range.
 void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
-                        BinGrid& grid, PairList& out, double skin = 0);
+                        BinGrid& grid, PairList& out, double skin = 0, std::size_t expected = 0);
 
 // The largest contact range 2·Rmax + Lmin,max (with tolerance).
 double contact_range(const Particles& p, const LminTable& lmin);

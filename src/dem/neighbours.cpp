@@ -18,7 +18,7 @@ void Engine::Impl::update_neighbours() {
   // cell is small (the range + skin must stay below L/2)
   skin = std::min(0.1 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
   if (!(skin > 0)) skin = 0;
-  find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin);
+  find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0);
   if (store_current) {
     rebuild(store, std::move(listed), s.p.size());
   } else {
