@@ -95,25 +95,31 @@ void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, 
 
 template <class F>
 void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
-  const auto period = [](int i, int m) { return i >= 0 ? i / m : -((m - 1 - i) / m); };
+  const auto split = [](int i, int m, int& period) {  // i = period·m + the returned index in [0, m)
+    period = 0;
+    while (i < 0) i += m, --period;
+    while (i >= m) i -= m, ++period;
+    return i;
+  };
   const double step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
   const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
   const int y1 = static_cast<int>(std::floor((x.y() + range) / width.y()));
   const int z0 = static_cast<int>(std::floor((x.z() - range) / width.z()));
   const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
   for (int iy = y0; iy <= y1; ++iy) {
-    const int ky = period(iy, n[1]);  // rows beyond the y faces are seen through the shear step
+    int ky = 0;  // rows beyond the y faces are seen through the shear step
+    const int ry = split(iy, n[1], ky);
     const double shift = -ky * step;
     const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
     const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
-    const int ry = iy - ky * n[1];
     for (int iz = z0; iz <= z1; ++iz) {
-      const int kz = period(iz, n[2]);
-      const int rz = iz - kz * n[2];
-      for (int ix = x0; ix <= x1; ++ix) {
-        const int kx = period(ix, n[0]);
-        f((rz * n[1] + ry) * n[0] + (ix - kx * n[0]),
-          Vec3(kx * g.L.x() + ky * step, ky * g.L.y(), kz * g.L.z()));
+      int kz = 0, kx = 0;
+      const int rz = split(iz, n[2], kz);
+      const int row = (rz * n[1] + ry) * n[0];
+      const double oy = ky * g.L.y(), oz = kz * g.L.z(), ox = ky * step;
+      for (int ix = x0, rx = split(x0, n[0], kx); ix <= x1; ++ix) {
+        f(row + rx, Vec3(kx * g.L.x() + ox, oy, oz));
+        if (++rx == n[0]) rx = 0, ++kx;
       }
     }
   }
