@@ -20,7 +20,7 @@ void Engine::Impl::update_neighbours() {
   if (!(skin > 0)) skin = 0;
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0);
   if (store_current) {
-    rebuild(store, std::move(listed), s.p.size());
+    rebuild(store, std::move(listed), s.p.size(), threads);
   } else {
     rebuild(store, listed, s.p.size(), !direct_law(), s.c);
     s.c = Contacts{};

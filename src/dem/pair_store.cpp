@@ -61,22 +61,25 @@ void shape(PairStore& s, const PairList& pairs, int np) {
 }  // namespace
 
 // Field by field, so that at most one field is held twice (the peak memory of a large run).
-void rebuild(PairStore& store, PairList&& pairs, int np) {
-  const std::size_t n = pairs.size();
+void rebuild(PairStore& store, PairList&& pairs, int np, int threads) {
+  const long n = static_cast<long>(pairs.size());
   std::vector<int> from(n, -1);  // new pair → the old one whose contact history it keeps
   const int nold = store.particles();
-  std::size_t k = 0;
-  for (int a = 0, j = 0; k < n; ++k) {  // both lists are sorted by (a, b)
-    const int pa = pairs.a[k], pb = pairs.b[k];
-    if (pa >= nold) continue;
-    if (pa != a) {
-      a = pa;
-      j = store.first[a];
-    }
+  std::vector<long> start(nold + 1, n);  // the new pairs of a start at start[a] (a < nold)
+  for (long k = n; k-- > 0;)
+    if (pairs.a[k] < nold) start[pairs.a[k]] = k;
+  for (int a = nold; a-- > 0;) start[a] = std::min(start[a], start[a + 1]);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int a = 0; a < nold; ++a) {  // both lists are sorted by (a, b)
+    int j = store.first[a];
     const int jend = store.first[a + 1];
-    while (j < jend && store.b[j] < pb) ++j;
-    if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
+    for (long k = start[a]; k < start[a + 1]; ++k) {
+      const int pb = pairs.b[k];
+      while (j < jend && store.b[j] < pb) ++j;
+      if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
+    }
   }
+  start = {};
   store.a.resize(n);
   store.b.resize(n);
   shape(store, pairs, np);
@@ -84,7 +87,8 @@ void rebuild(PairStore& store, PairList&& pairs, int np) {
   const auto remap = [&](auto& v, auto zero) {
     if (v.empty()) return;
     std::remove_reference_t<decltype(v)> w(n, zero);
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long i = 0; i < n; ++i)
       if (from[i] >= 0) w[i] = v[from[i]];
     v.swap(w);
   };

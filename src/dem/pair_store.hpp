@@ -118,8 +118,8 @@ struct PairStore {
 };
 
 // The new list `pairs` (sorted by (a, b)) for np particles, keeping the history of the contacts of
-// the store that are listed again.
-void rebuild(PairStore& store, PairList&& pairs, int np);
+// the store that are listed again (on `threads` threads).
+void rebuild(PairStore& store, PairList&& pairs, int np, int threads = 1);
 // The same from the contact list of a restored state (generic: the law is not the built-in one).
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old);
 
