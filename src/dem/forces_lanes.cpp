@@ -188,9 +188,10 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       for (int i = 0; i < n; ++i)
         if ((flag[k0 + i] & kTypeMask) == static_cast<int>(ContactType::TypeI))
           st.damping[k0 + i] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
+    // A pair out of range has forces and moments of exactly zero (no aggregate, binder or damping
+    // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
     for (int i = 0; i < n; ++i) {
       const int k = k0 + i;
-      if (out.flag[i] == 0) continue;
       const int a = pa[k];
       if (a != current) {
         finish_particle();
