@@ -125,21 +125,14 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
 
-  // The sums as PairSums does them, held in locals (registers) across a particle's pairs.
+  // The sums as PairSums does them (the stress in locals).
   double* force = p.force.data()->data();
   double* torque = p.torque.data()->data();
   const int* bfirst = st.bfirst.data();
   std::vector<Deferred>& later = deferred[t];
   const bool all_own = lo == 0;
-  bool own = true;
-  int current = -1, block = -1;
-  double fax = 0, fay = 0, faz = 0, tax = 0, tay = 0, taz = 0;
+  int block = -1;
   double sxx[3] = {}, syy[3] = {}, szz[3] = {};  // rows of the block's stress sum
-  const auto finish_particle = [&] {
-    if (current < 0 || !own) return;
-    force[3 * current] = fax, force[3 * current + 1] = fay, force[3 * current + 2] = faz;
-    torque[3 * current] = tax, torque[3 * current + 1] = tay, torque[3 * current + 2] = taz;
-  };
   const auto store_stress = [&] {
     std::array<double, 9>& part = stress_parts[block];
     for (int j = 0; j < 3; ++j) {
@@ -192,20 +185,13 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
     for (int i = 0; i < n; ++i) {
       const int k = k0 + i;
-      const int a = pa[k];
-      if (a != current) {
-        finish_particle();
-        if (stress_due && a / kBlock != block) {
-          if (block >= 0) store_stress();
-          block = a / kBlock;
-        }
-        current = a;
-        own = all_own || bfirst[a] >= lo;
-        fax = force[3 * a], fay = force[3 * a + 1], faz = force[3 * a + 2];
-        tax = torque[3 * a], tay = torque[3 * a + 1], taz = torque[3 * a + 2];
-      }
+      const long a = pa[k];
       const double fbx = out.fb[0][i], fby = out.fb[1][i], fbz = out.fb[2][i];
       if (stress_due) {
+        if (a / kBlock != block) {
+          if (block >= 0) store_stress();
+          block = static_cast<int>(a / kBlock);
+        }
         const double arm[3] = {out.arm[0][i], out.arm[1][i], out.arm[2][i]};
         for (int j = 0; j < 3; ++j) {
           sxx[j] += fbx * arm[j];
@@ -213,11 +199,12 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
           szz[j] += fbz * arm[j];
         }
       }
-      if (own) {
-        fax -= fbx, fay -= fby, faz -= fbz;
-        tax += out.ta[0][i], tay += out.ta[1][i], taz += out.ta[2][i];
+      // a's sum: its contributions as b came first (from pairs of lower a), then its own in order
+      if (all_own || bfirst[a] >= lo) {
+        force[3 * a] -= fbx, force[3 * a + 1] -= fby, force[3 * a + 2] -= fbz;
+        torque[3 * a] += out.ta[0][i], torque[3 * a + 1] += out.ta[1][i], torque[3 * a + 2] += out.ta[2][i];
       } else {
-        later.push_back({a, -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
+        later.push_back({static_cast<int>(a), -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
       }
       const long b = pb[k];
       if (all_own || bfirst[b] >= lo) {
@@ -228,7 +215,6 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       }
     }
   }
-  finish_particle();
   if (stress_due && block >= 0) store_stress();
 }
 
