@@ -78,28 +78,33 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
     std::vector<int> found;
     const bool images = skin > 0 && grid.n[0] >= 3 && grid.n[1] >= 3 && grid.n[2] >= 3;
     for (int a = lo; a < hi; ++a) {
-      found.clear();
       const Vec3& xa = p.pos[a];
       const double ra = p.radius[a];
       const int sa = p.surf_type[a] - 1;
       if (images) {  // the list is the conservative one (skin): each bin's image, no nearest-image search
+        std::size_t nfound = 0;
         grid.for_each_image_near(g, xa, range, [&](int bin, const Vec3& offset) {
           const Vec3 base = offset - xa;
-          for (int k = grid.start[bin + 1] - 1; k >= grid.start[bin] && grid.items[k] > a; --k) {
+          const int lo_k = grid.start[bin];
+          if (found.size() < nfound + static_cast<std::size_t>(grid.start[bin + 1] - lo_k))
+            found.resize(2 * (nfound + static_cast<std::size_t>(grid.start[bin + 1] - lo_k)));
+          for (int k = grid.start[bin + 1] - 1; k >= lo_k && grid.items[k] > a; --k) {
             const int b = grid.items[k];
             const Vec3 d = p.pos[b] + base;
             const double rsum = ra + p.radius[b];
             const double reach = rsum + lmin[sa][p.surf_type[b] - 1] + kGapTolerance * rsum + skin;
-            if (d.squaredNorm() <= reach * reach) found.push_back(b);
+            found[nfound] = b;  // kept if within reach (no branch on it)
+            nfound += d.squaredNorm() <= reach * reach ? 1 : 0;
           }
         });
-        std::sort(found.begin(), found.end());
-        for (int b : found) {
+        std::sort(found.begin(), found.begin() + static_cast<long>(nfound));
+        for (std::size_t j = 0; j < nfound; ++j) {
           mine.a.push_back(a);
-          mine.b.push_back(b);
+          mine.b.push_back(found[j]);
         }
         continue;
       }
+      found.clear();
       grid.for_each_bin_near(g, xa, range, [&](int bin) {
         // a bin lists its particles in ascending order: those above a are at its end
         for (int k = grid.start[bin + 1] - 1; k >= grid.start[bin] && grid.items[k] > a; --k) {
