@@ -59,7 +59,7 @@ asbal_rate() {
 printf '\n%8s %6s %12s %12s %7s %15s | %12s %12s %7s %15s\n' N steps "LAMMPS wall" "asbal wall" ratio "range" \
   "LAMMPS CPU" "asbal CPU" ratio "range"
 for n in "${NS[@]}"; do
-  steps=$((30000000 / n)); [ $steps -ge 100 ] || steps=100  # a few dozen Verlet rebuilds of both codes
+  steps=$((30000000 / n)); [ $steps -ge 100 ] || steps=100  # runs that span several list rebuilds of both codes
   acc="0 0 1e300 0 0 0 1e300 0"
   for ((k = 0; k < RUNS; ++k)); do
     read -r lw lc <<<"$(lammps_rate "$n" "$steps")"

@@ -73,8 +73,8 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
     const int lo = static_cast<int>(static_cast<long>(np) * t / T);
     const int hi = static_cast<int>(static_cast<long>(np) * (t + 1) / T);
     PairList& mine = part[t];
-    mine.a.reserve(expected / T + expected / (8 * T));
-    mine.b.reserve(expected / T + expected / (8 * T));
+    mine.a.reserve(expected / T + expected / (32 * T));
+    mine.b.reserve(expected / T + expected / (32 * T));
     std::vector<int> found;
     const bool images = skin > 0 && grid.n[0] >= 3 && grid.n[1] >= 3 && grid.n[2] >= 3;
     for (int a = lo; a < hi; ++a) {

@@ -1,5 +1,7 @@
 #include "dem/pair_store.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 namespace asbal::dem {
@@ -47,15 +49,14 @@ void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic
   s.law_out.assign(generic ? n : 0, LawOutput{});
 }
 
-// The CSR of `pairs` (sorted by (a, b)) and the first listed partner below each particle.
-void shape(PairStore& s, const PairList& pairs, int np) {
+// The CSR of the store's pairs (a, b sorted by (a, b)) and the first listed partner below each
+// particle.
+void shape(PairStore& s, int np) {
   s.first.assign(np + 1, 0);
-  for (int a : pairs.a) ++s.first[a + 1];
+  for (int a : s.a) ++s.first[a + 1];
   for (int i = 0; i < np; ++i) s.first[i + 1] += s.first[i];
-  std::copy(pairs.a.begin(), pairs.a.end(), s.a.begin());
-  std::copy(pairs.b.begin(), pairs.b.end(), s.b.begin());
   s.bfirst.assign(np, INT_MAX);
-  for (std::size_t k = pairs.size(); k-- > 0;) s.bfirst[pairs.b[k]] = pairs.a[k];
+  for (std::size_t k = s.b.size(); k-- > 0;) s.bfirst[s.b[k]] = s.a[k];
 }
 
 }  // namespace
@@ -65,25 +66,26 @@ void rebuild(PairStore& store, PairList&& pairs, int np, int threads) {
   const long n = static_cast<long>(pairs.size());
   std::vector<int> from(n, -1);  // new pair → the old one whose contact history it keeps
   const int nold = store.particles();
-  std::vector<long> start(nold + 1, n);  // the new pairs of a start at start[a] (a < nold)
-  for (long k = n; k-- > 0;)
-    if (pairs.a[k] < nold) start[pairs.a[k]] = k;
-  for (int a = nold; a-- > 0;) start[a] = std::min(start[a], start[a + 1]);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int a = 0; a < nold; ++a) {  // both lists are sorted by (a, b)
-    int j = store.first[a];
-    const int jend = store.first[a + 1];
-    for (long k = start[a]; k < start[a + 1]; ++k) {
-      const int pb = pairs.b[k];
+#pragma omp parallel num_threads(threads)
+  {  // both lists are sorted by (a, b); each thread takes a stretch of the new one
+    const long t = omp_get_thread_num(), nt = omp_get_num_threads();
+    int a = -1, j = 0, jend = 0;
+    for (long k = n * t / nt; k < n * (t + 1) / nt; ++k) {
+      const int pa = pairs.a[k], pb = pairs.b[k];
+      if (pa >= nold) continue;
+      if (pa != a) {
+        a = pa;
+        j = store.first[a];
+        jend = store.first[a + 1];
+      }
       while (j < jend && store.b[j] < pb) ++j;
       if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
     }
   }
-  start = {};
-  store.a.resize(n);
-  store.b.resize(n);
-  shape(store, pairs, np);
-  pairs = PairList{};  // freed before the fields are moved: the peak of a large run
+  store.a = std::move(pairs.a);  // the old a and b are freed, the new ones not copied
+  store.b = std::move(pairs.b);
+  pairs = PairList{};
+  shape(store, np);
   const auto remap = [&](auto& v, auto zero) {
     if (v.empty()) return;
     std::remove_reference_t<decltype(v)> w(n, zero);
@@ -109,7 +111,9 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
   for (const ContactState& s : old.state)
     binder = binder || s.fn_bind != 0 || s.uk_n != 0 || s.fs_bind.squaredNorm() != 0 || s.uk_s.squaredNorm() != 0;
   resize(store, pairs.size(), binder, false, generic);
-  shape(store, pairs, np);
+  std::copy(pairs.a.begin(), pairs.a.end(), store.a.begin());
+  std::copy(pairs.b.begin(), pairs.b.end(), store.b.begin());
+  shape(store, np);
   std::size_t j = 0;
   const std::size_t nold = old.a.size();
   for (int a = 0; a < np; ++a)
