@@ -156,6 +156,7 @@ void Engine::set_contact_law(std::shared_ptr<const ContactLaw> law) {
 }
 void Engine::set_threads(int n) { impl_->threads = std::max(1, n); }
 void Engine::set_overlap_limit(double f) { impl_->s.set.overlap_limit = f; }
+void Engine::set_general_motion(bool on) { impl_->general_motion = on; }
 void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
 
 double Engine::time_step() const { return impl_->dt(); }

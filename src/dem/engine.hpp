@@ -151,6 +151,9 @@ class Engine {
   void set_contact_law(std::shared_ptr<const ContactLaw> law);  // a custom law (tests)
   void set_threads(int n);                             // OpenMP threads; results do not depend on it
   void set_overlap_limit(double fraction_of_radius);   // guard; default 0.5
+  // The motion step through its general loop (the one fixed particles and 2-D need) even when the
+  // vector one applies; the results are the same (a test compares them).
+  void set_general_motion(bool on);
   void zero_strains();                                 // strain reference := now (keeps the cell)
 
   // --- running ---------------------------------------------------------------------------------

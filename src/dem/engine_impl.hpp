@@ -22,6 +22,7 @@ struct Engine::Impl {
   EngineState s;
   std::shared_ptr<const ContactLaw> law;
   int threads = 1;
+  bool general_motion = false;  // set_general_motion
 
   // Derived from the settings before each run of cycles (not state).
   std::vector<PairConstants> constants;  // index pair_index(surf a, surf b, size a, size b)

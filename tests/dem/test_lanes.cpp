@@ -6,6 +6,7 @@
 // damping (whose moment the general path forms in two parts) to 1e-12 of the particle radius.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -123,6 +124,33 @@ TEST(Lanes, ReversedNormalIsRedoneByTheGeneralLaw) {
   EXPECT_EQ(fast.c.state[0].fs_bind, slow.c.state[0].fs_bind);
   EXPECT_EQ(fast.c.state[0].uk_s, slow.c.state[0].uk_s);
   EXPECT_TRUE(std::isfinite(fast.c.state[0].fs_agg.norm()));
+}
+
+// The motion step in the vector units (no fixed particle, 3-D) against its general loop: bitwise,
+// with gravity, a sheared and compressed cell (affine field, wrap through the shear step) and damping.
+TEST(Lanes, VectorMotionMatchesTheGeneralLoopBitwise) {
+  std::vector<EngineState> ends;
+  for (bool general : {false, true}) {
+    Engine e = sample(BenchMode::Binder, true, false, false);
+    e.set_damping(0.5, 200, true, true);  // mass- and stiffness-proportional
+    e.set_gravity(Vec3(0.3, -9.81, 0.1));
+    e.set_general_motion(general);
+    e.cycle(testing::kSanitized ? 40 : 400);
+    ends.push_back(e.capture());
+  }
+  const Particles &a = ends[0].p, &b = ends[1].p;
+  double moved = 0;
+  for (int i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.pos[i], b.pos[i]) << "particle " << i;
+    ASSERT_EQ(a.vel[i], b.vel[i]) << "particle " << i;
+    ASSERT_EQ(a.spin[i], b.spin[i]) << "particle " << i;
+    ASSERT_EQ(a.disp_since_save[i], b.disp_since_save[i]) << "particle " << i;
+    ASSERT_EQ(a.rot_since_save[i], b.rot_since_save[i]) << "particle " << i;
+    ASSERT_EQ(a.rotation[i], b.rotation[i]) << "particle " << i;
+    moved = std::max(moved, a.disp_since_save[i].norm());
+  }
+  EXPECT_GT(moved, 1e-3 * a.radius[0]);  // the particles did move
+  EXPECT_EQ(ends[0].cell, ends[1].cell);
 }
 
 }  // namespace
