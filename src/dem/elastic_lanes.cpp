@@ -123,6 +123,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     // a normal reversed within one step has no unique rotation: the caller redoes the pair
     const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
+    const bool kept = redo != 0;  // a redone pair's history stays as it was, for the redo
     any_redo = std::max(any_redo, redo);
     const double fn0 = FN[i], d0 = DI[i];
     double fx = turn ? rx : sx;
@@ -211,7 +212,6 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
       sx1 = nopos ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = nopos ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = nopos ? 0.0 : (scale ? fz + gz : sz1);
-      const bool kept = redo != 0;  // a redone pair's history stays for the redo
       BF[i] = kept ? bf0 : gn;
       BU[i] = kept ? bu0 : gu;
       BX[i] = kept ? gx0 : gx;
@@ -226,7 +226,6 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
       sz1 = fz;
     }
 
-    const bool kept = redo != 0;
     FN[i] = kept ? fn0 : fn;
     FX[i] = kept ? sx : fx;
     FY[i] = kept ? sy : fy;
