@@ -99,7 +99,8 @@ void Engine::Impl::move(double dt) {
   const Vec3 gravity = st.gravity;
   const bool two_d = st.two_d;
 
-  const bool free = !general_motion && !two_d && std::none_of(p.fixed.begin(), p.fixed.end(), [](std::uint8_t f) { return f != 0; });
+  const bool free = np > 0 && !general_motion && !two_d &&
+                    std::none_of(p.fixed.begin(), p.fixed.end(), [](std::uint8_t f) { return f != 0; });
   if (free) {
     const FreeMotion fm{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), moved->data(),
                         p.disp_since_save.data()->data(), p.rot_since_save.data()->data(), p.rotation.data()->data(),
