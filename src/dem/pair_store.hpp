@@ -99,7 +99,8 @@ struct PairStore {
   AggregateArrays agg;
   BinderArrays binder;               // empty, or one per pair
   std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
-                                     // contact, as of the engine's last recording cycle
+                                     // contact, as of the engine's last recording cycle (a rebuild
+                                     // leaves it stale until the next one)
   std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   std::vector<ContactState> law_state;
