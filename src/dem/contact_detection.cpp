@@ -81,7 +81,8 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
       const Vec3& xa = p.pos[a];
       const double ra = p.radius[a];
       const int sa = p.surf_type[a] - 1;
-      if (images) {  // the list is the conservative one (skin): each bin's image, no nearest-image search
+      if (images) {  // the list is the conservative one (skin): each bin's image (once: ≥ 3 bins per
+                     // axis), no nearest-image search
         std::size_t nfound = 0;
         grid.for_each_image_near(g, xa, range, [&](int bin, const Vec3& offset) {
           const Vec3 base = offset - xa;

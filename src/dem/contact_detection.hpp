@@ -34,13 +34,14 @@ struct BinGrid {
   void shape(const CellGeom& g, double range, long max_bins);
   void fill(const std::vector<Vec3>& pos);
 
-  // Calls f(bin) once for every bin that can hold a particle within `range` of x (range ≤ width).
-  template <class F>
-  void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
-  // The same with at least 3 bins along each axis, as f(bin, offset): offset is what takes the
-  // bin's particles to their image near x (periods and the shear step).
+  // Calls f(bin, offset) for every bin image that can hold a particle within `range` of x (range ≤
+  // width): offset is what takes the bin's particles to that image (periods and the shear step).
+  // With fewer than 3 bins along an axis a bin comes up once per image.
   template <class F>
   void for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
+  // Calls f(bin) once for every bin that can hold a particle within `range` of x.
+  template <class F>
+  void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
 };
 
 struct PairList {
@@ -58,40 +59,6 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
 double contact_range(const Particles& p, const LminTable& lmin);
 
 // --- template definition ---
-
-template <class F>
-void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
-  const auto wrapi = [](int i, int m) {  // i is within a few periods of [0, m)
-    while (i < 0) i += m;
-    while (i >= m) i -= m;
-    return i;
-  };
-  const double step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
-  std::array<int, 64> bins{};
-  int nb = 0;
-  const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
-  const int y1 = static_cast<int>(std::floor((x.y() + range) / width.y()));
-  const int z0 = static_cast<int>(std::floor((x.z() - range) / width.z()));
-  const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
-  for (int iy = y0; iy <= y1; ++iy) {
-    double shift = 0;  // particles of rows beyond the y faces are seen through the shear step
-    if (iy < 0) shift = step;
-    if (iy >= n[1]) shift = -step;
-    const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
-    const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
-    const int ry = wrapi(iy, n[1]);
-    for (int iz = z0; iz <= z1; ++iz) {
-      const int rz = wrapi(iz, n[2]);
-      for (int ix = x0; ix <= x1 && nb < 64; ++ix)
-        bins[nb++] = (rz * n[1] + ry) * n[0] + wrapi(ix, n[0]);
-    }
-  }
-  if (n[0] < 3 || n[1] < 3 || n[2] < 3) {  // few boxes: the same box can come up twice
-    std::sort(bins.begin(), bins.begin() + nb);
-    nb = static_cast<int>(std::unique(bins.begin(), bins.begin() + nb) - bins.begin());
-  }
-  for (int k = 0; k < nb; ++k) f(bins[k]);
-}
 
 template <class F>
 void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
@@ -123,6 +90,20 @@ void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range
       }
     }
   }
+}
+
+template <class F>
+void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
+  std::array<int, 64> bins{};
+  int nb = 0;
+  for_each_image_near(g, x, range, [&](int bin, const Vec3&) {
+    if (nb < 64) bins[nb++] = bin;
+  });
+  if (n[0] < 3 || n[1] < 3 || n[2] < 3) {  // few boxes: the same box can come up twice
+    std::sort(bins.begin(), bins.begin() + nb);
+    nb = static_cast<int>(std::unique(bins.begin(), bins.begin() + nb) - bins.begin());
+  }
+  for (int k = 0; k < nb; ++k) f(bins[k]);
 }
 
 }  // namespace asbal::dem

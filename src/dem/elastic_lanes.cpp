@@ -272,30 +272,31 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   out.trouble = trouble;
 }
 
+// Without cohesion the contact areas are not evaluated (both sums leave fs_max as it is).
+template <LaneBinder B>
+__attribute__((always_inline)) inline void lanes_for(const ElasticLaneInput& in, double limit, int k0, int n,
+                                                     ElasticLaneOutput& out) {
+  if (in.coh_p != 0 || in.coh_a != 0)
+    lanes<B, true>(in, limit, k0, n, out);
+  else
+    lanes<B, false>(in, limit, k0, n, out);
+}
+
 }  // namespace
 
 ASBAL_LANE_CLONES
 void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  if (in.coh_p != 0 || in.coh_a != 0)
-    lanes<LaneBinder::None, true>(in, limit, k0, n, out);
-  else
-    lanes<LaneBinder::None, false>(in, limit, k0, n, out);
+  lanes_for<LaneBinder::None>(in, limit, k0, n, out);
 }
 
 ASBAL_LANE_CLONES
 void exact_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  if (in.coh_p != 0 || in.coh_a != 0)
-    lanes<LaneBinder::Exact, true>(in, limit, k0, n, out);
-  else
-    lanes<LaneBinder::Exact, false>(in, limit, k0, n, out);
+  lanes_for<LaneBinder::Exact>(in, limit, k0, n, out);
 }
 
 ASBAL_LANE_CLONES
 void asbal1995_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
-  if (in.coh_p != 0 || in.coh_a != 0)
-    lanes<LaneBinder::Asbal1995, true>(in, limit, k0, n, out);
-  else
-    lanes<LaneBinder::Asbal1995, false>(in, limit, k0, n, out);
+  lanes_for<LaneBinder::Asbal1995>(in, limit, k0, n, out);
 }
 
 }  // namespace asbal::dem
