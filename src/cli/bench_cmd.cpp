@@ -41,6 +41,8 @@ nlohmann::json to_json(const dem::BenchResult& r) {
           {"particle_cycles_per_cpu_s", r.particle_cycles_per_cpu_s},
           {"contacts_per_particle", r.contacts_per_particle},
           {"coordination", r.coordination},
+          {"listed_per_particle", r.listed_per_particle},
+          {"rebuilds_per_1000_cycles", r.rebuilds_per_1000},
           {"solid_fraction", r.solid_fraction},
           {"peak_rss_bytes", r.peak_rss_bytes},
           {"peak_bytes_per_particle", r.peak_bytes_per_particle}};
@@ -101,8 +103,8 @@ void bench_command(const Args& a) {
   }
   if (a.strain != 0) return strain_command(a);
   nlohmann::json results = nlohmann::json::array();
-  fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9} {:>12} {:>12} {:>9} {:>6} {:>6} {:>9}\n", "N", "mode", "thr", "cycles",
-             "best s", "Mpart-cyc/s", "per CPU-s", "contacts", "coord", "phi", "B/part");
+  fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9} {:>12} {:>12} {:>9} {:>6} {:>6} {:>9} {:>7} {:>9}\n", "N", "mode", "thr", "cycles",
+             "best s", "Mpart-cyc/s", "per CPU-s", "contacts", "coord", "phi", "B/part", "listed", "rebuilds/1000");
   for (int n : a.n)
     for (dem::BenchMode m : modes)
       for (int t : a.threads) {
@@ -115,12 +117,13 @@ void bench_command(const Args& a) {
           return to_json(dem::run_bench(p, m, cycles, warmup, a.repeats, t, mt)).dump();
         });
         const auto j = nlohmann::json::parse(s);
-        fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9.4f} {:>12.3f} {:>12.3f} {:>9.3f} {:>6.3f} {:>6.4f} {:>9.0f}\n", n,
+        fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9.4f} {:>12.3f} {:>12.3f} {:>9.3f} {:>6.3f} {:>6.4f} {:>9.0f} {:>7.3f} {:>9.1f}\n", n,
                    j["mode"].get<std::string>(), t, cycles, j["best_seconds"].get<double>(),
                    j["particle_cycles_per_s"].get<double>() / 1e6,
                    j["particle_cycles_per_cpu_s"].get<double>() / 1e6, j["contacts_per_particle"].get<double>(),
                    j["coordination"].get<double>(), j["solid_fraction"].get<double>(),
-                   j["peak_bytes_per_particle"].get<double>());
+                   j["peak_bytes_per_particle"].get<double>(), j["listed_per_particle"].get<double>(),
+                   j["rebuilds_per_1000_cycles"].get<double>());
         std::fflush(stdout);
         results.push_back(j);
       }

@@ -84,6 +84,7 @@ BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup
   r.threads = threads;
   r.cycles = cycles;
   double best_cpu = 0;
+  const long rebuilds0 = e.neighbour_stats().rebuilds;
   for (int k = 0; k < std::max(1, repeats); ++k) {
     const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
@@ -100,6 +101,10 @@ BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup
   r.particle_cycles_per_s = r.best_seconds > 0 ? static_cast<double>(r.n) * static_cast<double>(cycles) / r.best_seconds : 0;
   r.contacts_per_particle = static_cast<double>(m.n_contacts) / r.n;
   r.coordination = m.coord;
+  const Engine::NeighbourStats ns = e.neighbour_stats();
+  r.listed_per_particle = static_cast<double>(ns.listed_pairs) / r.n;
+  r.rebuilds_per_1000 = 1000.0 * static_cast<double>(ns.rebuilds - rebuilds0) /
+                        static_cast<double>(cycles * std::max(1, repeats));
   r.solid_fraction = 1 - m.vma;
   r.peak_rss_bytes = peak_rss_bytes();
   r.peak_bytes_per_particle = r.peak_rss_bytes / r.n;

@@ -53,6 +53,8 @@ struct BenchResult {
   double particle_cycles_per_cpu_s = 0;
   double contacts_per_particle = 0; // contacts in the list (Type I and II) / n, after the runs
   double coordination = 0;          // 2·force-carrying contacts / n
+  double listed_per_particle = 0;   // pairs in the Verlet list / n, after the runs
+  double rebuilds_per_1000 = 0;     // Verlet list rebuilds per 1000 timed cycles
   double solid_fraction = 0;
   double peak_rss_bytes = 0;        // getrusage ru_maxrss of the process
   double peak_bytes_per_particle = 0;

@@ -84,18 +84,18 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
       if (images) {  // the list is the conservative one (skin): each bin's image (once: ≥ 3 bins per
                      // axis), no nearest-image search
         std::size_t nfound = 0;
-        grid.for_each_image_near(g, xa, range, [&](int bin, const Vec3& offset) {
+        grid.for_each_run_near(g, xa, range, [&](int first, int last, const Vec3& offset) {
           const Vec3 base = offset - xa;
-          const int lo_k = grid.start[bin];
-          if (found.size() < nfound + static_cast<std::size_t>(grid.start[bin + 1] - lo_k))
-            found.resize(2 * (nfound + static_cast<std::size_t>(grid.start[bin + 1] - lo_k)));
-          for (int k = grid.start[bin + 1] - 1; k >= lo_k && grid.items[k] > a; --k) {
+          const int k0 = grid.start[first], k1 = grid.start[last];
+          if (found.size() < nfound + static_cast<std::size_t>(k1 - k0))
+            found.resize(2 * (nfound + static_cast<std::size_t>(k1 - k0)));
+          for (int k = k0; k < k1; ++k) {
             const int b = grid.items[k];
             const Vec3 d = p.pos[b] + base;
             const double rsum = ra + p.radius[b];
             const double reach = rsum + lmin[sa][p.surf_type[b] - 1] + kGapTolerance * rsum + skin;
-            found[nfound] = b;  // kept if within reach (no branch on it)
-            nfound += d.squaredNorm() <= reach * reach ? 1 : 0;
+            found[nfound] = b;  // kept if above a and within reach (no branch on it)
+            nfound += (b > a) & (d.squaredNorm() <= reach * reach) ? 1 : 0;
           }
         });
         std::sort(found.begin(), found.begin() + static_cast<long>(nfound));

@@ -34,11 +34,13 @@ struct BinGrid {
   void shape(const CellGeom& g, double range, long max_bins);
   void fill(const std::vector<Vec3>& pos);
 
-  // Calls f(bin, offset) for every bin image that can hold a particle within `range` of x (range ≤
-  // width): offset is what takes the bin's particles to that image (periods and the shear step).
-  // With fewer than 3 bins along an axis a bin comes up once per image.
+  // Calls f(first, last, offset) for every run of bins first .. last − 1 (consecutive along x, one
+  // image) that together hold every bin image that can have a particle within `range` of x (range ≤
+  // width): offset is what takes the run's particles to that image (periods and the shear step).
+  // Their particles are items[start[first] .. start[last]). With fewer than 3 bins along an axis a
+  // bin comes up once per image.
   template <class F>
-  void for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
+  void for_each_run_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
   // Calls f(bin) once for every bin that can hold a particle within `range` of x.
   template <class F>
   void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
@@ -61,7 +63,7 @@ double contact_range(const Particles& p, const LminTable& lmin);
 // --- template definition ---
 
 template <class F>
-void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
+void BinGrid::for_each_run_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
   const auto split = [](int i, int m, int& period) {  // i = period·m + the returned index in [0, m)
     period = 0;
     while (i < 0) i += m, --period;
@@ -84,9 +86,10 @@ void BinGrid::for_each_image_near(const CellGeom& g, const Vec3& x, double range
       const int rz = split(iz, n[2], kz);
       const int row = (rz * n[1] + ry) * n[0];
       const double oy = ky * g.L.y(), oz = kz * g.L.z(), ox = ky * step;
-      for (int ix = x0, rx = split(x0, n[0], kx); ix <= x1; ++ix) {
-        f(row + rx, Vec3(kx * g.L.x() + ox, oy, oz));
-        if (++rx == n[0]) rx = 0, ++kx;
+      for (int left = x1 - x0 + 1, rx = split(x0, n[0], kx); left > 0; rx = 0, ++kx) {
+        const int len = std::min(left, n[0] - rx);  // up to the x face
+        f(row + rx, row + rx + len, Vec3(kx * g.L.x() + ox, oy, oz));
+        left -= len;
       }
     }
   }
@@ -96,8 +99,8 @@ template <class F>
 void BinGrid::for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const {
   std::array<int, 64> bins{};
   int nb = 0;
-  for_each_image_near(g, x, range, [&](int bin, const Vec3&) {
-    if (nb < 64) bins[nb++] = bin;
+  for_each_run_near(g, x, range, [&](int first, int last, const Vec3&) {
+    for (int bin = first; bin < last && nb < 64; ++bin) bins[nb++] = bin;
   });
   if (n[0] < 3 || n[1] < 3 || n[2] < 3) {  // few boxes: the same box can come up twice
     std::sort(bins.begin(), bins.begin() + nb);

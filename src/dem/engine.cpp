@@ -261,6 +261,9 @@ double Engine::probe(ProbeComponent c, double inc, long cycles) {
 
 const Particles& Engine::particles() const { return impl_->s.p; }
 int Engine::contact_count() const { return impl_->contact_count(); }
+Engine::NeighbourStats Engine::neighbour_stats() const {
+  return {impl_->store_current ? static_cast<long>(impl_->store.b.size()) : 0L, impl_->rebuilds};
+}
 ContactView Engine::contact(int i) const { return impl_->contact(i); }
 
 std::vector<ContactView> Engine::contacts() const {

@@ -174,6 +174,11 @@ class Engine {
   Measurement measure() const;
   const Particles& particles() const;          // positions in [0, L), fluctuating velocities, …
   int contact_count() const;
+  // the Verlet list: pairs listed (contacts and pairs within the skin) and rebuilds so far
+  struct NeighbourStats {
+    long listed_pairs = 0, rebuilds = 0;
+  };
+  NeighbourStats neighbour_stats() const;
   ContactView contact(int i) const;
   std::vector<ContactView> contacts() const;
   Vec3 cell() const;                           // lx, ly, lz
