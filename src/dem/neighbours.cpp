@@ -2,7 +2,6 @@
 // come within contact range of one not listed with it, and the contacts' history moves over.
 #include <algorithm>
 #include <utility>
-#include <cstdlib>
 
 #include "dem/engine_impl.hpp"
 
@@ -17,8 +16,7 @@ void Engine::Impl::update_neighbours() {
   for (double r : s.p.radius) rmax = std::max(rmax, r);
   // skin: a tenth of the largest radius (the fastest in the dense benchmark packings), less if the
   // cell is small (the range + skin must stay below L/2)
-  static const double skin_frac = getenv("ASBAL_SKIN") ? atof(getenv("ASBAL_SKIN")) : 0.1;
-  skin = std::min(skin_frac * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
+  skin = std::min(0.1 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
   if (!(skin > 0)) skin = 0;
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0);
   if (store_current) {
