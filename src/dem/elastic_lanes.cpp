@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "dem/contact_detection.hpp"
 
@@ -283,6 +284,55 @@ __attribute__((always_inline)) inline void lanes_for(const ElasticLaneInput& in,
 }
 
 }  // namespace
+
+// A particle's x, y, z are read as four doubles: from its x for a (a < b: never the last particle),
+// from the double before for b (b > a: never the first), turned to x, y, z, · for b.
+ASBAL_LANE_CLONES
+void gather_lanes(const double* pos, const double* vel, const double* spin, const int* pa, const int* pb, int n,
+                  ElasticLaneOutput& out) {
+  using Quad = double __attribute__((vector_size(32)));
+  // four pairs' vectors (x, y, z, any) → x, y and z of the four, stored at to[0..2] + i
+  const auto transpose_store = [](const Quad* v, double (&to)[3][kLanes], int i) {
+    const Quad t0 = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6);  // x0 x1 z0 z1
+    const Quad t1 = __builtin_shufflevector(v[0], v[1], 1, 5, 1, 5);  // y0 y1
+    const Quad t2 = __builtin_shufflevector(v[2], v[3], 0, 4, 2, 6);
+    const Quad t3 = __builtin_shufflevector(v[2], v[3], 1, 5, 1, 5);
+    const Quad x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    const Quad y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    const Quad z = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    std::memcpy(to[0] + i, &x, sizeof x);
+    std::memcpy(to[1] + i, &y, sizeof y);
+    std::memcpy(to[2] + i, &z, sizeof z);
+  };
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    Quad d[4], dv[4], u[4];
+    for (int j = 0; j < 4; ++j) {
+      const long a = 3L * pa[i + j], b = 3L * pb[i + j] - 1;
+      Quad xa, xb, va, vb, wa, wb;  // four doubles each, no alignment
+      std::memcpy(&xa, pos + a, sizeof xa);
+      std::memcpy(&xb, pos + b, sizeof xb);
+      std::memcpy(&va, vel + a, sizeof va);
+      std::memcpy(&vb, vel + b, sizeof vb);
+      std::memcpy(&wa, spin + a, sizeof wa);
+      std::memcpy(&wb, spin + b, sizeof wb);
+      d[j] = __builtin_shufflevector(xb, xb, 1, 2, 3, 0) - xa;
+      dv[j] = __builtin_shufflevector(vb, vb, 1, 2, 3, 0) - va;
+      u[j] = out.rb[i + j] * __builtin_shufflevector(wb, wb, 1, 2, 3, 0) + out.ra[i + j] * wa;
+    }
+    transpose_store(d, out.d, i);
+    transpose_store(dv, out.dv, i);
+    transpose_store(u, out.u, i);
+  }
+  for (; i < n; ++i) {
+    const long a = 3L * pa[i], b = 3L * pb[i];
+    for (int c = 0; c < 3; ++c) {
+      out.d[c][i] = pos[b + c] - pos[a + c];
+      out.dv[c][i] = vel[b + c] - vel[a + c];
+      out.u[c][i] = out.rb[i] * spin[b + c] + out.ra[i] * spin[a + c];
+    }
+  }
+}
 
 ASBAL_LANE_CLONES
 void elastic_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {

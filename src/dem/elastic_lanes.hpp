@@ -65,6 +65,11 @@ struct ElasticLaneOutput {
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
 };
 
+// The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, out.dv and out.u
+// (out.ra and out.rb given): pos, vel and spin are x, y, z of each particle in turn.
+void gather_lanes(const double* pos, const double* vel, const double* spin, const int* a, const int* b, int n,
+                  ElasticLaneOutput& out);
+
 // Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as
 // Settings::overlap_limit.
 void elastic_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);

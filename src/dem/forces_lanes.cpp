@@ -157,15 +157,10 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       }
       const int was = flag[k];
       out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
-      const double ra = rad[a], rb = rad[b];
-      out.ra[i] = ra;
-      out.rb[i] = rb;
-      for (int c = 0; c < 3; ++c) {
-        out.d[c][i] = pos[3 * b + c] - pos[3 * a + c];
-        out.dv[c][i] = vel[3 * b + c] - vel[3 * a + c];
-        out.u[c][i] = rb * spin[3 * b + c] + ra * spin[3 * a + c];
-      }
+      out.ra[i] = rad[a];
+      out.rb[i] = rad[b];
     }
+    gather_lanes(pos, vel, spin, pa + k0, pb + k0, n, out);
     kernel(in, s.set.overlap_limit, k0, n, out);
     if (out.any_redo != 0)
       for (int i = 0; i < n; ++i)
