@@ -12,17 +12,19 @@ namespace asbal::dem {
 namespace law_detail {
 
 // Rotates the tangent vectors of a contact by the smallest rotation taking the old unit normal a to
-// the new one b (Rodrigues without trigonometry): magnitudes are kept and tangency to a becomes
-// tangency to b. This replaces ASFORD's two-pass "gear-wheel" update (which also rotates only the
-// plane, not about n), so it needs no centre velocities.
+// the new one b: magnitudes are kept and tangency to a becomes tangency to b. That rotation is the
+// reflection in the plane normal to b followed by the one in the plane normal to a + b; the first
+// leaves b's tangent plane as it is, so on a's tangent plane (the history is tangent) the rotation is
+// the one reflection v − (v·(a+b))/(1+a·b) (a+b). This replaces ASFORD's two-pass "gear-wheel"
+// update (which also rotates only the plane, not about n), so it needs no centre velocities.
 struct NormalRotation {
   double c;      // a·b
-  Vec3 k;        // a × b
+  Vec3 s;        // a + b
   double inv;    // 1/(1 + c)
   Vec3 b;
   bool flipped;  // a ≈ −b: no unique rotation; project instead
 
-  NormalRotation(const Vec3& a, const Vec3& b_) : c(dot3(a, b_)), k(a.cross(b_)), inv(0), b(b_), flipped(1 + c < 1e-12) {
+  NormalRotation(const Vec3& a, const Vec3& b_) : c(dot3(a, b_)), s(a + b_), inv(0), b(b_), flipped(1 + c < 1e-12) {
     if (!flipped) inv = 1 / (1 + c);
   }
   void apply(Vec3& v) const {
@@ -33,7 +35,7 @@ struct NormalRotation {
       v = m2 > 0 ? Vec3(v * (m / m2)) : Vec3(Vec3::Zero());
       return;
     }
-    v = c * v + k.cross(v) + (dot3(k, v) * inv) * k;
+    v -= (dot3(v, s) * inv) * s;
     v -= dot3(v, b) * b;  // round-off only
   }
 };

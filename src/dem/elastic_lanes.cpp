@@ -13,14 +13,13 @@ namespace asbal::dem {
 
 namespace {
 
-// One vector of the history turned from the old normal o to n (NormalRotation, not flipped).
+// One vector of the history turned from the old normal o to n (NormalRotation, not flipped):
+// s = o + n, inv1 = 1/(1 + o·n).
 struct Turn {
-  double c, qx, qy, qz, inv1, nx, ny, nz;
+  double inv1, sx, sy, sz, nx, ny, nz;
   void apply(double& x, double& y, double& z) const {
-    const double kd = (qx * x + qy * y + qz * z) * inv1;
-    double rx = (c * x + (qy * z - qz * y)) + kd * qx;
-    double ry = (c * y + (qz * x - qx * z)) + kd * qy;
-    double rz = (c * z + (qx * y - qy * x)) + kd * qz;
+    const double kd = (x * sx + y * sy + z * sz) * inv1;
+    const double rx = x - kd * sx, ry = y - kd * sy, rz = z - kd * sz;
     const double rd = rx * nx + ry * ny + rz * nz;
     x = rx - rd * nx;
     y = ry - rd * ny;
@@ -113,10 +112,9 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
     const double sx = FX[i], sy = FY[i], sz = FZ[i];
     const double c = ox * nx + oy * ny + oz * nz;
-    const double qx = oy * nz - oz * ny, qy = oz * nx - ox * nz, qz = ox * ny - oy * nx;
     const double flipped = 1 + c < 1e-12 ? 1.0 : 0.0;
     const double inv1 = 1 / (1 + c);
-    const Turn turning{c, qx, qy, qz, inv1, nx, ny, nz};
+    const Turn turning{inv1, ox + nx, oy + ny, oz + nz, nx, ny, nz};
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
     const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
