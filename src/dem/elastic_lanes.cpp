@@ -79,7 +79,9 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   const double no_tension = in.tension ? 0.0 : 1.0;
   double any_redo = 0, trouble = 0;
 
-#pragma omp simd reduction(max : any_redo, trouble)
+  // Two passes, each with a shorter chain of dependent operations per lane than the whole law:
+  // more lanes are in flight at once.
+#pragma omp simd
   for (int i = 0; i < n; ++i) {
     // nearest image (CellGeom::min_image)
     double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
@@ -91,13 +93,8 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz * iLz + 0.5) : 0.0;
     dz -= kz * Lz;
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double ra = out.ra[i], rb = out.rb[i];
-    const double rsum = ra + rb;
-    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
     const double inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-    const double gap = dist - rsum;
-    const double none = gap > lmin ? 1.0 : 0.0, typeI = gap <= 0 ? 1.0 : 0.0;
 
     // v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n
     const double ux = out.u[0][i], uy = out.u[1][i], uz = out.u[2][i];
@@ -105,7 +102,22 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double vy = (out.dv[1][i] + in.rate1 * dy) - (uz * nx - ux * nz);
     const double vz = (out.dv[2][i] + in.rate2 * dz) - (ux * ny - uy * nx);
     const double vn = vx * nx + vy * ny + vz * nz;
-    const double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+    out.n[0][i] = nx, out.n[1][i] = ny, out.n[2][i] = nz;
+    out.dist[i] = dist;
+    out.vn[i] = vn;
+    out.vt[0][i] = vx - vn * nx, out.vt[1][i] = vy - vn * ny, out.vt[2][i] = vz - vn * nz;
+  }
+
+#pragma omp simd reduction(max : any_redo, trouble)
+  for (int i = 0; i < n; ++i) {
+    const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+    const double dist = out.dist[i], vn = out.vn[i];
+    const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
+    const double ra = out.ra[i], rb = out.rb[i];
+    const double rsum = ra + rb;
+    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
+    const double gap = dist - rsum;
+    const double none = gap > lmin ? 1.0 : 0.0, typeI = gap <= 0 ? 1.0 : 0.0;
 
     // the stored shear force turned with the normal (NormalRotation)
     const double last = out.last[i];
