@@ -41,39 +41,54 @@ void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& 
   const double r0 = m.rate[0], r1 = m.rate[1], r2 = m.rate[2], r3x2 = 2.0 * m.rate[3];
   const double dt = m.dt, lo = m.lo, hi = m.hi, gx = m.gx, gy = m.gy, gz = m.gz;
   const double Lx = m.next.L.x(), Ly = m.next.L.y(), Lz = m.next.L.z(), step = m.next.step;
+  constexpr double inside = 1 - 0x1.0p-50;  // as CellGeom::wrap: a point this far inside stays as it is
+  const double wx = inside * Lx, wy = inside * Ly, wz = inside * Lz;
   double worst = 0, reach = 0;
-#pragma omp simd reduction(max : worst, reach)
-  for (int i = i0; i < i1; ++i) {
-    const double ms = m.mass[i];
-    const double fx = F[3 * i] + ms * gx, fy = F[3 * i + 1] + ms * gy, fz = F[3 * i + 2] + ms * gz;
-    const double im = dt / ms, ii = dt / m.inertia[i];
-    const double vx = (V[3 * i] * lo + fx * im) * hi, vy = (V[3 * i + 1] * lo + fy * im) * hi,
-                 vz = (V[3 * i + 2] * lo + fz * im) * hi;
-    const double wx = (W[3 * i] * lo + T[3 * i] * ii) * hi, wy = (W[3 * i + 1] * lo + T[3 * i + 1] * ii) * hi,
-                 wz = (W[3 * i + 2] * lo + T[3 * i + 2] * ii) * hi;
-    V[3 * i] = vx, V[3 * i + 1] = vy, V[3 * i + 2] = vz;
-    W[3 * i] = wx, W[3 * i + 1] = wy, W[3 * i + 2] = wz;
-    const double ux = vx * dt, uy = vy * dt, uz = vz * dt, qx = wx * dt, qy = wy * dt, qz = wz * dt;
-    const double r = m.radius[i];
-    const double nonfinite = std::isfinite(ux + uy + uz + qx + qy + qz) ? 0.0 : 1.0;
-    const double far = ux * ux + uy * uy + uz * uz > r * r ? 1.0 : 0.0;
-    worst = std::max(worst, std::max(nonfinite, far));
-    const double mx = MV[3 * i] + ux, my = MV[3 * i + 1] + uy, mz = MV[3 * i + 2] + uz;
-    MV[3 * i] = mx, MV[3 * i + 1] = my, MV[3 * i + 2] = mz;
-    reach = std::max(reach, mx * mx + my * my + mz * mz);
-    const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
-    double x = x0 + (ux + (r0 * x0 + r3x2 * y0) * dt);
-    double y = y0 + (uy + (r1 * y0) * dt);
-    double z = z0 + (uz + (r2 * z0) * dt);
-    const double ky = std::floor(y / Ly);  // CellGeom::wrap
-    y = ky != 0 ? y - ky * Ly : y;
-    x = ky != 0 ? x - ky * step : x;
-    x -= std::floor(x / Lx) * Lx;
-    z -= std::floor(z / Lz) * Lz;
-    X[3 * i] = x, X[3 * i + 1] = y, X[3 * i + 2] = z;
-    DS[3 * i] += ux, DS[3 * i + 1] += uy, DS[3 * i + 2] += uz;
-    RS[3 * i] += qx, RS[3 * i + 1] += qy, RS[3 * i + 2] += qz;
-    RT[3 * i] += qx, RT[3 * i + 1] += qy, RT[3 * i + 2] += qz;
+  constexpr int kRun = 64;  // particles moved, then wrapped (the few that left the cell) at once
+  for (int c0 = i0; c0 < i1; c0 += kRun) {
+    const int c1 = std::min(i1, c0 + kRun);
+    double left = 0;
+#pragma omp simd reduction(max : worst, reach, left)
+    for (int i = c0; i < c1; ++i) {
+      const double ms = m.mass[i];
+      const double fx = F[3 * i] + ms * gx, fy = F[3 * i + 1] + ms * gy, fz = F[3 * i + 2] + ms * gz;
+      const double im = dt / ms, ii = dt / m.inertia[i];
+      const double vx = (V[3 * i] * lo + fx * im) * hi, vy = (V[3 * i + 1] * lo + fy * im) * hi,
+                   vz = (V[3 * i + 2] * lo + fz * im) * hi;
+      const double wx1 = (W[3 * i] * lo + T[3 * i] * ii) * hi, wy1 = (W[3 * i + 1] * lo + T[3 * i + 1] * ii) * hi,
+                   wz1 = (W[3 * i + 2] * lo + T[3 * i + 2] * ii) * hi;
+      V[3 * i] = vx, V[3 * i + 1] = vy, V[3 * i + 2] = vz;
+      W[3 * i] = wx1, W[3 * i + 1] = wy1, W[3 * i + 2] = wz1;
+      const double ux = vx * dt, uy = vy * dt, uz = vz * dt, qx = wx1 * dt, qy = wy1 * dt, qz = wz1 * dt;
+      const double r = m.radius[i];
+      const double nonfinite = std::isfinite(ux + uy + uz + qx + qy + qz) ? 0.0 : 1.0;
+      const double far = ux * ux + uy * uy + uz * uz > r * r ? 1.0 : 0.0;
+      worst = std::max(worst, std::max(nonfinite, far));
+      const double mx = MV[3 * i] + ux, my = MV[3 * i + 1] + uy, mz = MV[3 * i + 2] + uz;
+      MV[3 * i] = mx, MV[3 * i + 1] = my, MV[3 * i + 2] = mz;
+      reach = std::max(reach, mx * mx + my * my + mz * mz);
+      const double x0 = X[3 * i], y0 = X[3 * i + 1], z0 = X[3 * i + 2];
+      const double x = x0 + (ux + (r0 * x0 + r3x2 * y0) * dt);
+      const double y = y0 + (uy + (r1 * y0) * dt);
+      const double z = z0 + (uz + (r2 * z0) * dt);
+      X[3 * i] = x, X[3 * i + 1] = y, X[3 * i + 2] = z;
+      const bool in = x >= 0 && x <= wx && y >= 0 && y <= wy && z >= 0 && z <= wz;
+      left = std::max(left, in ? 0.0 : 1.0);
+      DS[3 * i] += ux, DS[3 * i + 1] += uy, DS[3 * i + 2] += uz;
+      RS[3 * i] += qx, RS[3 * i + 1] += qy, RS[3 * i + 2] += qz;
+      RT[3 * i] += qx, RT[3 * i + 1] += qy, RT[3 * i + 2] += qz;
+    }
+    if (left != 0)
+      for (int i = c0; i < c1; ++i) {
+        double x = X[3 * i], y = X[3 * i + 1], z = X[3 * i + 2];
+        if (x >= 0 && x <= wx && y >= 0 && y <= wy && z >= 0 && z <= wz) continue;
+        const double ky = std::floor(y / Ly);  // CellGeom::wrap
+        y = ky != 0 ? y - ky * Ly : y;
+        x = ky != 0 ? x - ky * step : x;
+        x -= std::floor(x / Lx) * Lx;
+        z -= std::floor(z / Lz) * Lz;
+        X[3 * i] = x, X[3 * i + 1] = y, X[3 * i + 2] = z;
+      }
   }
   moved2_max = std::max(moved2_max, reach);
   bad = std::max(bad, worst);
