@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "dem/contact_detection.hpp"
+#include "dem/pair_store.hpp"
 
 namespace asbal::dem {
 
@@ -298,9 +299,26 @@ __attribute__((always_inline)) inline void lanes_for(const ElasticLaneInput& in,
 // A particle's x, y, z are read as four doubles: from its x for a (a < b: never the last particle),
 // from the double before for b (b > a: never the first), turned to x, y, z, · for b.
 ASBAL_LANE_CLONES
-void gather_lanes(const double* pos, const double* vel, const double* spin, const int* pa, const int* pb, int n,
+void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const std::uint8_t* flag, int n, int ahead,
                   ElasticLaneOutput& out) {
   using Quad = double __attribute__((vector_size(32)));
+  const double* __restrict pos = p.pos;
+  const double* __restrict vel = p.vel;
+  const double* __restrict spin = p.spin;
+  const double* __restrict rad = p.radius;
+  for (int i = 0; i < ahead; ++i) {  // the next run's partners, from memory while this one computes
+    const long c = pb[i + kLanes];
+    __builtin_prefetch(pos + 3 * c);
+    __builtin_prefetch(vel + 3 * c);
+    __builtin_prefetch(spin + 3 * c);
+    __builtin_prefetch(rad + c);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int was = flag[i];
+    out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
+    out.ra[i] = rad[pa[i]];
+    out.rb[i] = rad[pb[i]];
+  }
   // four pairs' vectors (x, y, z, any) → x, y and z of the four, stored at to[0..2] + i
   const auto transpose_store = [](const Quad* v, double (&to)[3][kLanes], int i) {
     const Quad t0 = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6);  // x0 x1 z0 z1

@@ -67,9 +67,14 @@ struct ElasticLaneOutput {
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
 };
 
-// The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, out.dv and out.u
-// (out.ra and out.rb given): pos, vel and spin are x, y, z of each particle in turn.
-void gather_lanes(const double* pos, const double* vel, const double* spin, const int* a, const int* b, int n,
+// The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, dv, u, ra, rb,
+// and each pair's last type from its flag (PairStore::flag) into out.last: pos, vel and spin are x,
+// y, z of each particle in turn. The partners b[i + kLanes] of the next run (i < ahead) are fetched
+// into cache meanwhile.
+struct LaneParticles {
+  const double *pos, *vel, *spin, *radius;
+};
+void gather_lanes(const LaneParticles& p, const int* a, const int* b, const std::uint8_t* flag, int n, int ahead,
                   ElasticLaneOutput& out);
 
 // Pairs k0 .. k0 + n − 1 (n ≤ kLanes), their particles' data in out's inputs; overlap_limit as

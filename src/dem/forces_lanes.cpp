@@ -84,10 +84,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const auto kernel = !binder ? elastic_lanes : exact ? exact_binder_lanes : asbal1995_binder_lanes;
   const bool keep_damping = in.damp && record;
 
-  const double* __restrict pos = p.pos.data()->data();
-  const double* __restrict vel = p.vel.data()->data();
-  const double* __restrict spin = p.spin.data()->data();
-  const double* __restrict rad = p.radius.data();
+  const LaneParticles particles{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), p.radius.data()};
   const int* pa = st.a.data();
   const int* pb = st.b.data();
   std::uint8_t* flag = st.flag.data();
@@ -145,22 +142,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const int k_lo = st.first[lo], k_hi = st.first[hi];
   for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
     const int n = std::min(kLanes, k_hi - k0);
-    for (int i = 0; i < n; ++i) {  // the particles' data, lane by lane
-      const int k = k0 + i;
-      const long a = pa[k], b = pb[k];
-      if (k + kLanes < k_hi) {  // the next run's partners, from memory while this one computes
-        const long c = pb[k + kLanes];
-        __builtin_prefetch(pos + 3 * c);
-        __builtin_prefetch(vel + 3 * c);
-        __builtin_prefetch(spin + 3 * c);
-        __builtin_prefetch(rad + c);
-      }
-      const int was = flag[k];
-      out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
-      out.ra[i] = rad[a];
-      out.rb[i] = rad[b];
-    }
-    gather_lanes(pos, vel, spin, pa + k0, pb + k0, n, out);
+    gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
     if (out.any_redo != 0)
       for (int i = 0; i < n; ++i)
