@@ -85,6 +85,15 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
                      // axis), no nearest-image search
         std::size_t nfound = 0;
         grid.for_each_run_near(g, xa, range, [&](int first, int last, const Vec3& offset) {
+          // a run whose every particle precedes a has none to list (boxes list theirs in ascending
+          // order: their last is their largest). In a spatially sorted packing that is most of the
+          // runs on one side of a, always the same ones: the test is one the processor guesses.
+          int top = -1;
+          for (int bin = first; bin < last; ++bin) {
+            const int end = grid.start[bin + 1];
+            top = std::max(top, end > 0 ? grid.items[end - 1] : -1);  // (an empty box: a bound still)
+          }
+          if (top <= a) return;
           const Vec3 base = offset - xa;
           const int k0 = grid.start[first], k1 = grid.start[last];
           if (found.size() < nfound + static_cast<std::size_t>(k1 - k0))
