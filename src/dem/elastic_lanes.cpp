@@ -271,9 +271,6 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     out.tb[0][i] = rb * cx;
     out.tb[1][i] = rb * cy;
     out.tb[2][i] = rb * cz;
-    out.arm[0][i] = rsum * nx;
-    out.arm[1][i] = rsum * ny;
-    out.arm[2][i] = rsum * nz;
     const double overlap = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
     const double check = fbx + fby + fbz + tax + tay + taz;
     out.overlap[i] = overlap;

@@ -60,8 +60,8 @@ struct ElasticLaneOutput {
   alignas(64) double check[kLanes];  // a sum that is not finite when a force or moment is not
   alignas(64) double redo[kLanes];   // 1: the normal reversed (no unique rotation): redo with the
                                      // law (the pair's history is left as it was)
-  alignas(64) double arm[3][kLanes]; // (Ra + Rb) n, the stress arm
-  // between the law's two passes (geometry and relative velocity; then the forces):
+  // between the law's two passes (geometry and relative velocity; then the forces); n is also the
+  // normal of the stress arm (Ra + Rb) n:
   alignas(64) double n[3][kLanes], dist[kLanes], vn[kLanes], vt[3][kLanes];
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite

@@ -110,14 +110,13 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     h.set_geometry(k, n, geo.distance);
     out.flag[i] = kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0);
     const PairForces f = pair_forces(r, n, vn, vt, pc, beta, geo.ra, geo.rb);
-    const Vec3 arm = (geo.ra + geo.rb) * n;
     for (int c = 0; c < 3; ++c) {
       out.fb[c][i] = f.fb[c];
       out.ta[c][i] = f.ta[c];
       out.tb[c][i] = f.tb[c];
       out.extra[c][i] = f.damping[c];
     }
-    for (int c = 0; c < 3; ++c) out.arm[c][i] = arm[c];
+    for (int c = 0; c < 3; ++c) out.n[c][i] = n[c];  // (the stress arm's)
     out.overlap[i] = -geo.gap > s.set.overlap_limit * std::min(geo.ra, geo.rb) ? 1.0 : 0.0;
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
@@ -169,7 +168,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
           if (block >= 0) store_stress();
           block = static_cast<int>(a / kBlock);
         }
-        const double arm[3] = {out.arm[0][i], out.arm[1][i], out.arm[2][i]};
+        const double rsum = out.ra[i] + out.rb[i];  // the arm (Ra + Rb) n
+        const double arm[3] = {rsum * out.n[0][i], rsum * out.n[1][i], rsum * out.n[2][i]};
         for (int j = 0; j < 3; ++j) {
           sxx[j] += fbx * arm[j];
           syy[j] += fby * arm[j];
