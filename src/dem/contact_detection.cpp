@@ -23,7 +23,8 @@ void BinGrid::shape(const CellGeom& g, double range, long max_bins) {
     const int k = static_cast<int>(std::max_element(n.begin(), n.end()) - n.begin());
     n[k] = std::max(1, n[k] / 2);
   }
-  for (int k = 0; k < 3; ++k) width[k] = g.L[k] / n[k];
+  for (int k = 0; k < 3; ++k) width[k] = g.L[k] / n[k], inv_width[k] = 1 / width[k];
+  step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
 }
 
 void BinGrid::fill(const std::vector<Vec3>& pos) {

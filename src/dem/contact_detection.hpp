@@ -25,12 +25,14 @@ inline bool within_contact_range(double distance, double ra, double rb, double l
 
 struct BinGrid {
   std::array<int, 3> n{1, 1, 1};
-  Vec3 width = Vec3::Ones();
+  Vec3 width = Vec3::Ones(), inv_width = Vec3::Ones();
+  double step = 0;  // the cell's shear step brought into [0, lx)
   std::vector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
   std::vector<int> items;
 
   int bin_of(const Vec3& x) const;
-  // Boxes no narrower than range, at most about max_bins of them.
+  // Boxes no narrower than range, at most about max_bins of them, for the cell g (which the searches
+  // below are then given).
   void shape(const CellGeom& g, double range, long max_bins);
   void fill(const std::vector<Vec3>& pos);
 
@@ -70,17 +72,18 @@ void BinGrid::for_each_run_near(const CellGeom& g, const Vec3& x, double range, 
     while (i >= m) i -= m, ++period;
     return i;
   };
-  const double step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
-  const int y0 = static_cast<int>(std::floor((x.y() - range) / width.y()));
-  const int y1 = static_cast<int>(std::floor((x.y() + range) / width.y()));
-  const int z0 = static_cast<int>(std::floor((x.z() - range) / width.z()));
-  const int z1 = static_cast<int>(std::floor((x.z() + range) / width.z()));
+  // (bounds by the inverse widths: their rounding moves a bound by far less than the margin the range
+  // has over every reach, so no box that can hold a particle within reach is left out)
+  const int y0 = static_cast<int>(std::floor((x.y() - range) * inv_width.y()));
+  const int y1 = static_cast<int>(std::floor((x.y() + range) * inv_width.y()));
+  const int z0 = static_cast<int>(std::floor((x.z() - range) * inv_width.z()));
+  const int z1 = static_cast<int>(std::floor((x.z() + range) * inv_width.z()));
   for (int iy = y0; iy <= y1; ++iy) {
     int ky = 0;  // rows beyond the y faces are seen through the shear step
     const int ry = split(iy, n[1], ky);
     const double shift = -ky * step;
-    const int x0 = static_cast<int>(std::floor((x.x() - range + shift) / width.x()));
-    const int x1 = static_cast<int>(std::floor((x.x() + range + shift) / width.x()));
+    const int x0 = static_cast<int>(std::floor((x.x() - range + shift) * inv_width.x()));
+    const int x1 = static_cast<int>(std::floor((x.x() + range + shift) * inv_width.x()));
     for (int iz = z0; iz <= z1; ++iz) {
       int kz = 0, kx = 0;
       const int rz = split(iz, n[2], kz);
