@@ -293,8 +293,8 @@ __attribute__((always_inline)) inline void lanes_for(const ElasticLaneInput& in,
 
 }  // namespace
 
-// A particle's x, y, z are read as four doubles: from its x for a (a < b: never the last particle),
-// from the double before for b (b > a: never the first), turned to x, y, z, · for b.
+// A particle's x, y, z are read as four doubles (the fourth is the next particle's x): a < b, so a is
+// never the last particle; b is, rarely, and is then read as three.
 ASBAL_LANE_CLONES
 void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const std::uint8_t* flag, int n, int ahead,
                   ElasticLaneOutput& out) {
@@ -333,17 +333,23 @@ void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const st
   for (; i + 4 <= n; i += 4) {
     Quad d[4], dv[4], u[4];
     for (int j = 0; j < 4; ++j) {
-      const long a = 3L * pa[i + j], b = 3L * pb[i + j] - 1;
+      const long a = 3L * pa[i + j], b = 3L * pb[i + j];
       Quad xa, xb, va, vb, wa, wb;  // four doubles each, no alignment
       std::memcpy(&xa, pos + a, sizeof xa);
-      std::memcpy(&xb, pos + b, sizeof xb);
       std::memcpy(&va, vel + a, sizeof va);
-      std::memcpy(&vb, vel + b, sizeof vb);
       std::memcpy(&wa, spin + a, sizeof wa);
-      std::memcpy(&wb, spin + b, sizeof wb);
-      d[j] = __builtin_shufflevector(xb, xb, 1, 2, 3, 0) - xa;
-      dv[j] = __builtin_shufflevector(vb, vb, 1, 2, 3, 0) - va;
-      u[j] = out.rb[i + j] * __builtin_shufflevector(wb, wb, 1, 2, 3, 0) + out.ra[i + j] * wa;
+      if (pb[i + j] + 1 < p.count) {
+        std::memcpy(&xb, pos + b, sizeof xb);
+        std::memcpy(&vb, vel + b, sizeof vb);
+        std::memcpy(&wb, spin + b, sizeof wb);
+      } else {
+        xb = Quad{pos[b], pos[b + 1], pos[b + 2], 0};
+        vb = Quad{vel[b], vel[b + 1], vel[b + 2], 0};
+        wb = Quad{spin[b], spin[b + 1], spin[b + 2], 0};
+      }
+      d[j] = xb - xa;
+      dv[j] = vb - va;
+      u[j] = out.rb[i + j] * wb + out.ra[i + j] * wa;
     }
     transpose_store(d, out.d, i);
     transpose_store(dv, out.dv, i);

@@ -73,6 +73,7 @@ struct ElasticLaneOutput {
 // into cache meanwhile.
 struct LaneParticles {
   const double *pos, *vel, *spin, *radius;
+  int count;
 };
 void gather_lanes(const LaneParticles& p, const int* a, const int* b, const std::uint8_t* flag, int n, int ahead,
                   ElasticLaneOutput& out);

@@ -84,7 +84,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   const auto kernel = !binder ? elastic_lanes : exact ? exact_binder_lanes : asbal1995_binder_lanes;
   const bool keep_damping = in.damp && record;
 
-  const LaneParticles particles{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), p.radius.data()};
+  const LaneParticles particles{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), p.radius.data(),
+                                p.size()};
   const int* pa = st.a.data();
   const int* pb = st.b.data();
   std::uint8_t* flag = st.flag.data();
