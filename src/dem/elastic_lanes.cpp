@@ -310,12 +310,12 @@ void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const st
     __builtin_prefetch(spin + 3 * c);
     __builtin_prefetch(rad + c);
   }
-  for (int i = 0; i < n; ++i) {
+  const auto pair_data = [&](int i) {  // the radii and the last type
     const int was = flag[i];
     out.last[i] = (was & kInRange) ? (was & kTypeMask) : 0;
     out.ra[i] = rad[pa[i]];
     out.rb[i] = rad[pb[i]];
-  }
+  };
   // four pairs' vectors (x, y, z, any) → x, y and z of the four, stored at to[0..2] + i
   const auto transpose_store = [](const Quad* v, double (&to)[3][kLanes], int i) {
     const Quad t0 = __builtin_shufflevector(v[0], v[1], 0, 4, 2, 6);  // x0 x1 z0 z1
@@ -333,6 +333,7 @@ void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const st
   for (; i + 4 <= n; i += 4) {
     Quad d[4], dv[4], u[4];
     for (int j = 0; j < 4; ++j) {
+      pair_data(i + j);
       const long a = 3L * pa[i + j], b = 3L * pb[i + j];
       Quad xa, xb, va, vb, wa, wb;  // four doubles each, no alignment
       std::memcpy(&xa, pos + a, sizeof xa);
@@ -356,6 +357,7 @@ void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const st
     transpose_store(u, out.u, i);
   }
   for (; i < n; ++i) {
+    pair_data(i);
     const long a = 3L * pa[i], b = 3L * pb[i];
     for (int c = 0; c < 3; ++c) {
       out.d[c][i] = pos[b + c] - pos[a + c];
