@@ -134,12 +134,11 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   const Vec3& n = g.normal;
 
   if (s.last_normal != n && s.last_type != ContactType::None) {
-    const NormalRotation rot(s.last_normal, n);
-    const Vec3 zero = Vec3::Zero();  // zero vectors (no binder, no shear yet) stay zero
-    if (s.fs_agg != zero) rot.apply(s.fs_agg);
+    const NormalRotation rot(s.last_normal, n);  // (a zero vector stays zero, up to its signs)
+    rot.apply(s.fs_agg);
     if constexpr (Binder) {
-      if (s.fs_bind != zero) rot.apply(s.fs_bind);
-      if (s.uk_s != zero) rot.apply(s.uk_s);
+      rot.apply(s.fs_bind);
+      rot.apply(s.uk_s);
     }
   }
   s.last_normal = n;

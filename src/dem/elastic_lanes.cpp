@@ -131,7 +131,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
     const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
-    const bool turn = nonzero(sx, sy, sz) * moved > 0;
+    const bool turn = moved > 0;
     // a normal reversed within one step has no unique rotation: the caller redoes the pair
     const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
@@ -155,13 +155,12 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
       double x1 = gx0, y1 = gy0, z1 = gz0, u1 = hx0, v1 = hy0, w1 = hz0;
       turning.apply(x1, y1, z1);
       turning.apply(u1, v1, w1);
-      const bool tb = nonzero(gx0, gy0, gz0) * moved > 0, tk = nonzero(hx0, hy0, hz0) * moved > 0;
-      gx = was != 0 ? (tb ? x1 : gx0) : 0.0;
-      gy = was != 0 ? (tb ? y1 : gy0) : 0.0;
-      gz = was != 0 ? (tb ? z1 : gz0) : 0.0;
-      hx = was != 0 ? (tk ? u1 : hx0) : 0.0;
-      hy = was != 0 ? (tk ? v1 : hy0) : 0.0;
-      hz = was != 0 ? (tk ? w1 : hz0) : 0.0;
+      gx = was != 0 ? (turn ? x1 : gx0) : 0.0;
+      gy = was != 0 ? (turn ? y1 : gy0) : 0.0;
+      gz = was != 0 ? (turn ? z1 : gz0) : 0.0;
+      hx = was != 0 ? (turn ? u1 : hx0) : 0.0;
+      hy = was != 0 ? (turn ? v1 : hy0) : 0.0;
+      hz = was != 0 ? (turn ? w1 : hz0) : 0.0;
     }
 
     // Type I: the linear springs (Type II and None: no aggregate force)
