@@ -13,9 +13,9 @@ namespace law_detail {
 
 // Rotates the tangent vectors of a contact by the smallest rotation taking the old unit normal a to
 // the new one b: magnitudes are kept and tangency to a becomes tangency to b. That rotation is the
-// reflection in the plane normal to b followed by the one in the plane normal to a + b; the first
+// reflection in the plane normal to a + b followed by the one in the plane normal to b; the second
 // leaves b's tangent plane as it is, so on a's tangent plane (the history is tangent) the rotation is
-// the one reflection v − (v·(a+b))/(1+a·b) (a+b). This replaces ASFORD's two-pass "gear-wheel"
+// the first reflection alone, v − (v·(a+b))/(1+a·b) (a+b). This replaces ASFORD's two-pass "gear-wheel"
 // update (which also rotates only the plane, not about n), so it needs no centre velocities.
 struct NormalRotation {
   double c;      // a·b
