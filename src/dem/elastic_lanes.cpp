@@ -138,27 +138,29 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const bool kept = redo != 0;  // a redone pair's history stays as it was, for the redo
     any_redo = std::max(any_redo, redo);
     const double fn0 = FN[i], d0 = DI[i];
-    // (a pair out of range at its last visit has its history zero, cleared then or new at a rebuild:
-    // it starts from it, as asbal_forces does)
     double fx = turn ? rx : sx;
     double fy = turn ? ry : sy;
     double fz = turn ? rz : sz;
+    fx = last != 0 ? fx : 0.0;
+    fy = last != 0 ? fy : 0.0;
+    fz = last != 0 ? fz : 0.0;
     double gn = 0, gu = 0, gx = 0, gy = 0, gz = 0, hx = 0, hy = 0, hz = 0;  // binder fn, uk_n, fs, uk_s
     double bf0 = 0, bu0 = 0, gx0 = 0, gy0 = 0, gz0 = 0, hx0 = 0, hy0 = 0, hz0 = 0;  // (as stored)
     if constexpr (binder) {
+      const double was = last != 0 ? 1.0 : 0.0;
       gx0 = BX[i], gy0 = BY[i], gz0 = BZ[i], hx0 = KX[i], hy0 = KY[i], hz0 = KZ[i];
       bf0 = BF[i], bu0 = BU[i];
-      gn = bf0;
-      gu = bu0;
+      gn = was != 0 ? bf0 : 0.0;
+      gu = was != 0 ? bu0 : 0.0;
       double x1 = gx0, y1 = gy0, z1 = gz0, u1 = hx0, v1 = hy0, w1 = hz0;
       turning.apply(x1, y1, z1);
       turning.apply(u1, v1, w1);
-      gx = turn ? x1 : gx0;
-      gy = turn ? y1 : gy0;
-      gz = turn ? z1 : gz0;
-      hx = turn ? u1 : hx0;
-      hy = turn ? v1 : hy0;
-      hz = turn ? w1 : hz0;
+      gx = was != 0 ? (turn ? x1 : gx0) : 0.0;
+      gy = was != 0 ? (turn ? y1 : gy0) : 0.0;
+      gz = was != 0 ? (turn ? z1 : gz0) : 0.0;
+      hx = was != 0 ? (turn ? u1 : hx0) : 0.0;
+      hy = was != 0 ? (turn ? v1 : hy0) : 0.0;
+      hz = was != 0 ? (turn ? w1 : hz0) : 0.0;
     }
 
     // Type I: the linear springs (Type II and None: no aggregate force)
