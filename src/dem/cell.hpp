@@ -25,12 +25,13 @@ struct CellGeom {
     return d;
   }
 
-  // Bring a point into [0, L) (edges tolerated within rounding). Points well inside are left alone
-  // (floor(x/L) is 0 there whatever the rounding).
+  // A point in [0, kInside·L) is well inside: floor(x/L) is 0 there whatever the rounding.
+  static constexpr double kInside = 1 - 0x1.0p-50;
+
+  // Bring a point into [0, L) (edges tolerated within rounding). Points well inside are left alone.
   void wrap(Vec3& x) const {
-    constexpr double inside = 1 - 0x1.0p-50;
-    if (x.y() >= 0 && x.y() <= inside * L.y() && x.x() >= 0 && x.x() <= inside * L.x() && x.z() >= 0 &&
-        x.z() <= inside * L.z())
+    if (x.y() >= 0 && x.y() <= kInside * L.y() && x.x() >= 0 && x.x() <= kInside * L.x() && x.z() >= 0 &&
+        x.z() <= kInside * L.z())
       return;
     const double ky = std::floor(x.y() / L.y());
     if (ky != 0) {

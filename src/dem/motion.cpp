@@ -17,8 +17,8 @@ namespace asbal::dem {
 namespace {
 
 // The motion of particles [lo, hi) none of which is fixed, in 3-D, written for the vector units as
-// the general loop below does it (the same operations in the same order; the wrap as selections,
-// which leave a point inside the cell as it is). bad: 1 if some particle's step is not finite or
+// the general loop below does it (the same operations in the same order; CellGeom::wrap afterwards,
+// for the particles of a run that left the cell). bad: 1 if some particle's step is not finite or
 // longer than its radius.
 struct FreeMotion {
   double *pos, *vel, *spin, *moved, *disp, *rot_save, *rotation;
@@ -40,9 +40,9 @@ void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& 
   const double* __restrict T = m.torque;
   const double r0 = m.rate[0], r1 = m.rate[1], r2 = m.rate[2], r3x2 = 2.0 * m.rate[3];
   const double dt = m.dt, lo = m.lo, hi = m.hi, gx = m.gx, gy = m.gy, gz = m.gz;
-  const double Lx = m.next.L.x(), Ly = m.next.L.y(), Lz = m.next.L.z(), step = m.next.step;
-  constexpr double inside = 1 - 0x1.0p-50;  // as CellGeom::wrap: a point this far inside stays as it is
-  const double wx = inside * Lx, wy = inside * Ly, wz = inside * Lz;
+  const double Lx = m.next.L.x(), Ly = m.next.L.y(), Lz = m.next.L.z();
+  // (a point well inside, as CellGeom::wrap has it, stays as it is)
+  const double wx = CellGeom::kInside * Lx, wy = CellGeom::kInside * Ly, wz = CellGeom::kInside * Lz;
   double worst = 0, reach = 0;
   constexpr int kRun = 64;  // particles moved, then wrapped (the few that left the cell) at once
   for (int c0 = i0; c0 < i1; c0 += kRun) {
@@ -80,14 +80,9 @@ void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& 
     }
     if (left != 0)
       for (int i = c0; i < c1; ++i) {
-        double x = X[3 * i], y = X[3 * i + 1], z = X[3 * i + 2];
-        if (x >= 0 && x <= wx && y >= 0 && y <= wy && z >= 0 && z <= wz) continue;
-        const double ky = std::floor(y / Ly);  // CellGeom::wrap
-        y = ky != 0 ? y - ky * Ly : y;
-        x = ky != 0 ? x - ky * step : x;
-        x -= std::floor(x / Lx) * Lx;
-        z -= std::floor(z / Lz) * Lz;
-        X[3 * i] = x, X[3 * i + 1] = y, X[3 * i + 2] = z;
+        Vec3 x(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
+        m.next.wrap(x);
+        X[3 * i] = x.x(), X[3 * i + 1] = x.y(), X[3 * i + 2] = x.z();
       }
   }
   moved2_max = std::max(moved2_max, reach);
