@@ -30,8 +30,8 @@ const Packing& packing(int n) {
 void BM_FindContactPairs(benchmark::State& state) {
   const Packing& pk = packing(static_cast<int>(state.range(0)));
   Particles p;
-  p.pos = pk.pos;
-  p.radius = pk.radius;
+  p.pos.assign(pk.pos.begin(), pk.pos.end());
+  p.radius.assign(pk.radius.begin(), pk.radius.end());
   p.surf_type.assign(pk.pos.size(), 1);
   LminTable lmin{};
   CellGeom g;

@@ -1,6 +1,7 @@
 #include "deck/vtk_writer.hpp"
 
 #include <filesystem>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -24,7 +25,7 @@ std::string array(const char* type, const char* name, int comps, int n, F value)
   return s + "</DataArray>\n";
 }
 
-std::string vec_array(const char* name, const std::vector<dem::Vec3>& v) {
+std::string vec_array(const char* name, std::span<const dem::Vec3> v) {
   return array("Float64", name, 3, static_cast<int>(v.size()), [&](int i, int k) { return v[i][k]; });
 }
 

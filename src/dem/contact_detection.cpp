@@ -27,7 +27,7 @@ void BinGrid::shape(const CellGeom& g, double range, long max_bins) {
   step = g.step - std::floor(g.step / g.L.x()) * g.L.x();
 }
 
-void BinGrid::fill(const std::vector<Vec3>& pos) {
+void BinGrid::fill(const LargeVector<Vec3>& pos) {
   const int nbins = n[0] * n[1] * n[2];
   start.assign(nbins + 1, 0);
   items.resize(pos.size());

@@ -27,14 +27,14 @@ struct BinGrid {
   std::array<int, 3> n{1, 1, 1};
   Vec3 width = Vec3::Ones(), inv_width = Vec3::Ones();
   double step = 0;  // the cell's shear step brought into [0, lx)
-  std::vector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
-  std::vector<int> items;
+  LargeVector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
+  LargeVector<int> items;
 
   int bin_of(const Vec3& x) const;
   // Boxes no narrower than range, at most about max_bins of them, for the cell g (which the searches
   // below are then given).
   void shape(const CellGeom& g, double range, long max_bins);
-  void fill(const std::vector<Vec3>& pos);
+  void fill(const LargeVector<Vec3>& pos);
 
   // Calls f(first, last, offset) for every run of bins first .. last − 1 (consecutive along x, one
   // image) that together hold every bin image that can have a particle within `range` of x (range ≤
@@ -49,7 +49,7 @@ struct BinGrid {
 };
 
 struct PairList {
-  std::vector<int> a, b;
+  LargeVector<int> a, b;
   std::size_t size() const { return a.size(); }
 };
 

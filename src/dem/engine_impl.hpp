@@ -54,7 +54,7 @@ struct Engine::Impl {
   bool neighbours_valid = false;
   double skin = 0, list_range = 0;
   double moved_bound = 0;   // max over particles of |Σ Δx| (fluctuating part) since the build
-  std::vector<Vec3> moved_since_build;
+  LargeVector<Vec3> moved_since_build;
   double strain_bound = 0;  // Σ over cycles of max |ė| Δt since the build
   long rebuilds = 0;
   int listed_particles = -1;

@@ -155,8 +155,8 @@ Packing tile_packing(const Packing& p, int k) {
 Packing packing_of(const Engine& e) {
   Packing p;
   p.cell = e.cell();
-  p.pos = e.particles().pos;
-  p.radius = e.particles().radius;
+  p.pos.assign(e.particles().pos.begin(), e.particles().pos.end());
+  p.radius.assign(e.particles().radius.begin(), e.particles().radius.end());
   return p;
 }
 

@@ -10,6 +10,7 @@
 
 #include "dem/contact_detection.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/large_vector.hpp"
 #include "dem/state.hpp"
 
 namespace asbal::dem {
@@ -39,7 +40,7 @@ struct BinderHistory {
 
 // AggregateHistory per pair, as separate arrays (the elastic pair loop reads them lane by lane).
 struct AggregateArrays {
-  std::vector<double> fn, fsx, fsy, fsz, nx, ny, nz, distance;
+  LargeVector<double> fn, fsx, fsy, fsz, nx, ny, nz, distance;
 
   AggregateHistory get(int k) const {
     return {fn[k], Vec3(fsx[k], fsy[k], fsz[k]), Vec3(nx[k], ny[k], nz[k]), distance[k]};
@@ -67,7 +68,7 @@ struct AggregateArrays {
 
 // BinderHistory per pair, as separate arrays (empty while no binder is active).
 struct BinderArrays {
-  std::vector<double> fn, uk, fsx, fsy, fsz, ukx, uky, ukz;
+  LargeVector<double> fn, uk, fsx, fsy, fsz, ukx, uky, ukz;
 
   bool empty() const { return fn.empty(); }
   BinderHistory get(int k) const {
@@ -92,19 +93,19 @@ struct BinderArrays {
 };
 
 struct PairStore {
-  std::vector<int> first;            // pairs of particle a are [first[a], first[a + 1])
-  std::vector<int> a;                // a of each pair
-  std::vector<int> b;
-  std::vector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
+  LargeVector<int> first;            // pairs of particle a are [first[a], first[a + 1])
+  LargeVector<int> a;                // a of each pair
+  LargeVector<int> b;
+  LargeVector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
   AggregateArrays agg;
   BinderArrays binder;               // empty, or one per pair
-  std::vector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
+  LargeVector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
                                      // contact, as of the engine's last recording cycle (a rebuild
                                      // leaves it stale until the next one)
-  std::vector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
+  LargeVector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
   // A contact law other than the built-in one keeps its whole state and its result per pair.
-  std::vector<ContactState> law_state;
-  std::vector<LawOutput> law_out;
+  LargeVector<ContactState> law_state;
+  LargeVector<LawOutput> law_out;
 
   int size() const { return static_cast<int>(b.size()); }
   int particles() const { return first.empty() ? 0 : static_cast<int>(first.size()) - 1; }

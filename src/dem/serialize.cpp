@@ -33,8 +33,8 @@ struct Writer {
       static_assert(sizeof(T) == 0, "no writer");
     }
   }
-  template <class T>
-  void vec(const std::vector<T>& v) {
+  template <class T, class A>
+  void vec(const std::vector<T, A>& v) {
     put(static_cast<std::uint64_t>(v.size()));
     for (const T& x : v) put(x);
   }
@@ -64,8 +64,8 @@ struct Reader {
       static_assert(sizeof(T) == 0, "no reader");
     }
   }
-  template <class T>
-  void vec(std::vector<T>& v) {
+  template <class T, class A>
+  void vec(std::vector<T, A>& v) {
     std::uint64_t n = 0;
     get(n);
     if (n > in.size() - pos) throw std::runtime_error("engine state: an array runs past the end");

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "dem/contact_law.hpp"
+#include "dem/large_vector.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -22,16 +23,16 @@ inline constexpr int kTypes = 5;  // size and surface types 1..5
 using Burgers = rheology::Burgers;
 
 struct Particles {
-  std::vector<Vec3> pos;             // centre, in [0, lx) × [0, ly) × [0, lz)
-  std::vector<Vec3> vel;             // translational velocity minus the affine field ė·x
-  std::vector<Vec3> spin;            // angular velocity
-  std::vector<Vec3> force, torque;   // resultant of the last cycle (contacts, damping, gravity)
-  std::vector<double> radius, mass, inertia;
-  std::vector<std::int8_t> size_type, surf_type;  // 1..5
-  std::vector<std::uint8_t> fixed;   // bit k set: component k of (vx vy vz wx wy wz) is held
-  std::vector<Vec3> disp_since_save; // Σ vel·Δt since PLOT SAVE (displacement relative to the affine field)
-  std::vector<Vec3> rot_since_save;  // Σ spin·Δt since PLOT SAVE (radians)
-  std::vector<Vec3> rotation;        // Σ spin·Δt since RESET (radians)
+  LargeVector<Vec3> pos;             // centre, in [0, lx) × [0, ly) × [0, lz)
+  LargeVector<Vec3> vel;             // translational velocity minus the affine field ė·x
+  LargeVector<Vec3> spin;            // angular velocity
+  LargeVector<Vec3> force, torque;   // resultant of the last cycle (contacts, damping, gravity)
+  LargeVector<double> radius, mass, inertia;
+  LargeVector<std::int8_t> size_type, surf_type;  // 1..5
+  LargeVector<std::uint8_t> fixed;   // bit k set: component k of (vx vy vz wx wy wz) is held
+  LargeVector<Vec3> disp_since_save; // Σ vel·Δt since PLOT SAVE (displacement relative to the affine field)
+  LargeVector<Vec3> rot_since_save;  // Σ spin·Δt since PLOT SAVE (radians)
+  LargeVector<Vec3> rotation;        // Σ spin·Δt since RESET (radians)
   int size() const { return static_cast<int>(pos.size()); }
 };
 

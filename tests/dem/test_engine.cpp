@@ -115,7 +115,7 @@ TEST(EngineEnergy, ElasticFrictionlessAssemblyConservesEnergy) {
   e.set_contact_law(std::make_shared<testing::ElasticLaw>());
   const long cycles = kSanitized ? 300 : 10000;
   const double kn = 100.0;
-  std::vector<Vec3> v_prev(n, Vec3::Zero());
+  LargeVector<Vec3> v_prev(n, Vec3::Zero());
   double e0 = 0, worst = 0, ke_max = 0;
   for (long c = 0; c < cycles; ++c) {
     e.cycle(1);
