@@ -111,10 +111,9 @@ void bench_command(const Args& a) {
         const long cycles = a.cycles > 0 ? a.cycles : std::max(10L, 10'000'000L / n);
         const long warmup = a.warmup >= 0 ? a.warmup : std::max(5L, cycles / 5);
         const std::string s = dem::run_in_child([&] {
-          const dem::Packing p = dem::bench_packing(n, a.packing_dir, false);
           dem::BenchMaterial mt;
           mt.restitution = a.restitution;
-          return to_json(dem::run_bench(p, m, cycles, warmup, a.repeats, t, mt)).dump();
+          return to_json(dem::run_bench(dem::bench_packing(n, a.packing_dir, false), m, cycles, warmup, a.repeats, t, mt)).dump();
         });
         const auto j = nlohmann::json::parse(s);
         fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9.4f} {:>12.3f} {:>12.3f} {:>9.3f} {:>6.3f} {:>6.4f} {:>9.0f} {:>7.3f} {:>9.1f}\n", n,

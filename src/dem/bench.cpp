@@ -73,13 +73,15 @@ double peak_rss_bytes() {
   return static_cast<double>(u.ru_maxrss) * 1024.0;
 }
 
-BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
+BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
                       const BenchMaterial& mt) {
   Engine e = bench_engine(p, mode, mt);
+  const int n = p.size();
+  p = Packing{};
   e.set_threads(threads);
   if (warmup > 0) e.cycle(warmup);
   BenchResult r;
-  r.n = p.size();
+  r.n = n;
   r.mode = bench_mode_name(mode);
   r.threads = threads;
   r.cycles = cycles;

@@ -60,8 +60,9 @@ struct BenchResult {
   double peak_bytes_per_particle = 0;
 };
 
-// Loads `p` into a fresh engine, runs `warmup` cycles, then `repeats` timed runs of `cycles`.
-BenchResult run_bench(const Packing& p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
+// Loads `p` into a fresh engine (and frees it: the peak memory is the engine's), runs `warmup` cycles,
+// then `repeats` timed runs of `cycles`.
+BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
                       const BenchMaterial& mat = {});
 
 // The packing protocol of the benchmark for n spheres (packing.hpp defaults, seed fixed).

@@ -121,7 +121,7 @@ void Engine::Impl::contact_forces(double dt) {
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
-  set_damping_record(store, beta > 0);
+  set_damping_record(store, beta > 0 && record);
   contact_index_valid = false;
 
   // Threads take whole blocks, balanced by their number of listed pairs.

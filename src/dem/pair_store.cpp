@@ -99,9 +99,7 @@ void rebuild(PairStore& store, PairList&& pairs, int np, int threads) {
                   &store.agg.nz, &store.agg.distance, &store.binder.fn, &store.binder.uk, &store.binder.fsx,
                   &store.binder.fsy, &store.binder.fsz, &store.binder.ukx, &store.binder.uky, &store.binder.ukz})
     remap(*v, 0.0);
-  // a record, not history: every Type I contact's entry is written anew on the next recording cycle
-  // (cycle() ends with one), so the old entries are not moved
-  if (!store.damping.empty()) store.damping.resize(n, Vec3::Zero());
+  store.damping = {};  // a record, not history: made anew on the next recording cycle
   remap(store.law_state, ContactState{});
   remap(store.law_out, LawOutput{});
   if (store.flag.empty()) store.flag.assign(n, 0);  // the first list

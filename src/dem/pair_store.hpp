@@ -99,9 +99,9 @@ struct PairStore {
   LargeVector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
   AggregateArrays agg;
   BinderArrays binder;               // empty, or one per pair
-  LargeVector<Vec3> damping;         // empty, or the stiffness-damping force on b of each Type I
-                                     // contact, as of the engine's last recording cycle (a rebuild
-                                     // leaves it stale until the next one)
+  LargeVector<Vec3> damping;         // the stiffness-damping force on b of each Type I contact, kept
+                                     // on recording cycles only (empty on the others: at a million
+                                     // particles it is a tenth of the memory)
   LargeVector<int> bfirst;           // smallest a listed with b = i (INT_MAX if none)
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   LargeVector<ContactState> law_state;
