@@ -31,14 +31,15 @@ void BinGrid::fill(const LargeVector<Vec3>& pos) {
   const int nbins = n[0] * n[1] * n[2];
   start.assign(nbins + 1, 0);
   items.resize(pos.size());
-  std::vector<int> bin(pos.size());
+  bin_of_item.resize(pos.size());
   for (std::size_t i = 0; i < pos.size(); ++i) {
-    bin[i] = bin_of(pos[i]);
-    ++start[bin[i] + 1];
+    bin_of_item[i] = bin_of(pos[i]);
+    ++start[bin_of_item[i] + 1];
   }
   for (int k = 0; k < nbins; ++k) start[k + 1] += start[k];
-  std::vector<int> next(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < pos.size(); ++i) items[next[bin[i]]++] = static_cast<int>(i);
+  for (std::size_t i = 0; i < pos.size(); ++i) items[start[bin_of_item[i]]++] = static_cast<int>(i);
+  for (int k = nbins; k > 0; --k) start[k] = start[k - 1];  // each start[k] had become start[k + 1]
+  start[0] = 0;
 }
 
 double contact_range(const Particles& p, const LminTable& lmin) {
@@ -66,14 +67,16 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
   grid.fill(p.pos);
 
   const int nt = std::max(1, threads);
-  std::vector<PairList> part(nt);
+  grid.thread_pairs.resize(nt);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const int T = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long>(np) * t / T);
     const int hi = static_cast<int>(static_cast<long>(np) * (t + 1) / T);
-    PairList& mine = part[t];
+    PairList& mine = t == 0 ? out : grid.thread_pairs[t];  // (thread 0's pairs are the list's start)
+    mine.a.clear();
+    mine.b.clear();
     mine.a.reserve(expected / T + expected / (32 * T));
     mine.b.reserve(expected / T + expected / (32 * T));
     std::vector<int> found;
@@ -138,11 +141,8 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
       }
     }
   }
-  if (nt == 1) {  // no copy: the list of a large run is its largest transient
-    std::swap(out, part[0]);
-    return;
-  }
-  for (const PairList& q : part) {
+  for (int t = 1; t < nt; ++t) {
+    const PairList& q = grid.thread_pairs[t];
     out.a.insert(out.a.end(), q.a.begin(), q.a.end());
     out.b.insert(out.b.end(), q.b.begin(), q.b.end());
   }

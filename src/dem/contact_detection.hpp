@@ -23,12 +23,21 @@ inline bool within_contact_range(double distance, double ra, double rb, double l
   return distance - (ra + rb) <= lmin + kGapTolerance * (ra + rb);
 }
 
+struct PairList {
+  LargeVector<int> a, b;
+  std::size_t size() const { return a.size(); }
+};
+
 struct BinGrid {
   std::array<int, 3> n{1, 1, 1};
   Vec3 width = Vec3::Ones(), inv_width = Vec3::Ones();
   double step = 0;  // the cell's shear step brought into [0, lx)
   LargeVector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
   LargeVector<int> items;
+  // scratch of fill() and of the searches: each particle's bin, the pairs each thread but the first
+  // found (kept for the next search)
+  LargeVector<int> bin_of_item;
+  std::vector<PairList> thread_pairs;
 
   int bin_of(const Vec3& x) const;
   // Boxes no narrower than range, at most about max_bins of them, for the cell g (which the searches
@@ -46,11 +55,6 @@ struct BinGrid {
   // Calls f(bin) once for every bin that can hold a particle within `range` of x.
   template <class F>
   void for_each_bin_near(const CellGeom& g, const Vec3& x, double range, F&& f) const;
-};
-
-struct PairList {
-  LargeVector<int> a, b;
-  std::size_t size() const { return a.size(); }
 };
 
 // Every pair within contact range (gap ≤ Lmin of the pair's surface types + tolerance) plus `skin`;

@@ -28,7 +28,7 @@ struct Engine::Impl {
   std::vector<PairConstants> constants;  // index pair_index(surf a, surf b, size a, size b)
   LminTable lmin{};
   BinGrid grid;
-  PairList listed;  // scratch of the Verlet list build
+  PairList listed;  // scratch of the Verlet list build (the storage of the list before the last)
   // The Verlet list with the contacts' history. While store_current, it holds the contacts (s.c is
   // empty); after a restore s.c holds them until the next cycle moves them into the store.
   PairStore store;

@@ -121,6 +121,10 @@ void Engine::Impl::contact_forces(double dt) {
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
+  if (beta > 0 && record) {  // the damping record takes the room of the list rebuild's scratch
+    store.release_scratch();
+    listed = PairList{};
+  }
   set_damping_record(store, beta > 0 && record);
   contact_index_valid = false;
 

@@ -12,6 +12,7 @@ namespace asbal::dem {
 
 namespace detail {
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+inline constexpr std::size_t kLine = 64;  // smaller storage: cache-line aligned (whole vector loads)
 void* map_large(std::size_t bytes);            // 2 MiB-aligned, zero, huge pages advised
 void unmap_large(void* p, std::size_t bytes);
 }  // namespace detail
@@ -24,11 +25,12 @@ struct LargePageAllocator {
   LargePageAllocator(const LargePageAllocator<U>&) {}
 
   T* allocate(std::size_t n) {
-    if (n * sizeof(T) < detail::kHugePage) return std::allocator<T>{}.allocate(n);
+    if (n * sizeof(T) < detail::kHugePage)
+      return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{detail::kLine}));
     return static_cast<T*>(detail::map_large(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < detail::kHugePage) return std::allocator<T>{}.deallocate(p, n);
+    if (n * sizeof(T) < detail::kHugePage) return ::operator delete(p, std::align_val_t{detail::kLine});
     detail::unmap_large(p, n * sizeof(T));
   }
   template <class U>

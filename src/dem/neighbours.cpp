@@ -20,13 +20,13 @@ void Engine::Impl::update_neighbours() {
   if (!(skin > 0)) skin = 0;
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0);
   if (store_current) {
-    rebuild(store, std::move(listed), s.p.size(), threads);
+    rebuild(store, listed, s.p.size(), threads);
   } else {
     rebuild(store, listed, s.p.size(), !direct_law(), s.c);
     s.c = Contacts{};
+    listed = PairList{};  // grown by doubling (its size unknown beforehand): too large to keep
     store_current = true;
   }
-  listed = PairList{};
   list_range = range + skin;
   neighbours_valid = true;
   moved_bound = 0;

@@ -61,16 +61,30 @@ void shape(PairStore& s, int np) {
 
 }  // namespace
 
+namespace {
+// v[i] ← v[from[i]] (zero where from[i] < 0), through `spare`, which is left with v's old storage.
+template <class V>
+void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {
+  if (v.empty()) return;
+  spare.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long i = 0; i < n; ++i) spare[i] = from[i] >= 0 ? v[from[i]] : typename V::value_type{};
+  v.swap(spare);
+}
+}  // namespace
+
 // Field by field, so that at most one field is held twice (the peak memory of a large run).
-void rebuild(PairStore& store, PairList&& pairs, int np, int threads) {
+void rebuild(PairStore& store, PairList& pairs, int np, int threads) {
   const long n = static_cast<long>(pairs.size());
-  std::vector<int> from(n, -1);  // new pair → the old one whose contact history it keeps
+  auto& from = store.from;  // new pair → the old one whose contact history it keeps
+  from.resize(n);
   const int nold = store.particles();
 #pragma omp parallel num_threads(threads)
   {  // both lists are sorted by (a, b); each thread takes a stretch of the new one
     const long t = omp_get_thread_num(), nt = omp_get_num_threads();
     int a = -1, j = 0, jend = 0;
     for (long k = n * t / nt; k < n * (t + 1) / nt; ++k) {
+      from[k] = -1;
       const int pa = pairs.a[k], pb = pairs.b[k];
       if (pa >= nold) continue;
       if (pa != a) {
@@ -82,26 +96,19 @@ void rebuild(PairStore& store, PairList&& pairs, int np, int threads) {
       if (j < jend && store.b[j] == pb && store.contact(j)) from[k] = j;
     }
   }
-  store.a = std::move(pairs.a);  // the old a and b are freed, the new ones not copied
-  store.b = std::move(pairs.b);
-  pairs = PairList{};
+  std::swap(store.a, pairs.a);
+  std::swap(store.b, pairs.b);
   shape(store, np);
-  const auto remap = [&](auto& v, auto zero) {
-    if (v.empty()) return;
-    std::remove_reference_t<decltype(v)> w(n, zero);
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long i = 0; i < n; ++i)
-      if (from[i] >= 0) w[i] = v[from[i]];
-    v.swap(w);
-  };
-  remap(store.flag, std::uint8_t{0});
+  remap(store.flag, store.spare_flag, from, n, threads);
   for (auto* v : {&store.agg.fn, &store.agg.fsx, &store.agg.fsy, &store.agg.fsz, &store.agg.nx, &store.agg.ny,
                   &store.agg.nz, &store.agg.distance, &store.binder.fn, &store.binder.uk, &store.binder.fsx,
                   &store.binder.fsy, &store.binder.fsz, &store.binder.ukx, &store.binder.uky, &store.binder.ukz})
-    remap(*v, 0.0);
+    remap(*v, store.spare, from, n, threads);
   store.damping = {};  // a record, not history: made anew on the next recording cycle
-  remap(store.law_state, ContactState{});
-  remap(store.law_out, LawOutput{});
+  LargeVector<ContactState> states;
+  remap(store.law_state, states, from, n, threads);
+  LargeVector<LawOutput> outs;
+  remap(store.law_out, outs, from, n, threads);
   if (store.flag.empty()) store.flag.assign(n, 0);  // the first list
   if (store.agg.fn.empty()) store.agg.assign(n);
 }

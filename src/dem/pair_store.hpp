@@ -106,6 +106,12 @@ struct PairStore {
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   LargeVector<ContactState> law_state;
   LargeVector<LawOutput> law_out;
+  // rebuild()'s scratch, kept from one rebuild to the next (fresh pages for every list would cost
+  // more than moving the history): new pair → old pair, and one field's worth of storage
+  LargeVector<int> from;
+  LargeVector<double> spare;
+  LargeVector<std::uint8_t> spare_flag;
+  void release_scratch() { from = {}, spare = {}, spare_flag = {}; }
 
   int size() const { return static_cast<int>(b.size()); }
   int particles() const { return first.empty() ? 0 : static_cast<int>(first.size()) - 1; }
@@ -120,8 +126,9 @@ struct PairStore {
 };
 
 // The new list `pairs` (sorted by (a, b)) for np particles, keeping the history of the contacts of
-// the store that are listed again (on `threads` threads).
-void rebuild(PairStore& store, PairList&& pairs, int np, int threads = 1);
+// the store that are listed again (on `threads` threads). `pairs` is left with the old list's
+// storage, for the next search to fill.
+void rebuild(PairStore& store, PairList& pairs, int np, int threads = 1);
 // The same from the contact list of a restored state (generic: the law is not the built-in one).
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old);
 
