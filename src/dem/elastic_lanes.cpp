@@ -61,7 +61,6 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   double* NX = in.nx + k0;
   double* NY = in.ny + k0;
   double* NZ = in.nz + k0;
-  double* DI = in.distance + k0;
   double* BF = binder ? in.bfn + k0 : nullptr;
   double* BU = binder ? in.buk + k0 : nullptr;
   double* BX = binder ? in.bsx + k0 : nullptr;
@@ -137,7 +136,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     out.redo[i] = redo;
     const bool kept = redo != 0;  // a redone pair's history stays as it was, for the redo
     any_redo = std::max(any_redo, redo);
-    const double fn0 = FN[i], d0 = DI[i];
+    const double fn0 = FN[i];
     double fx = turn ? rx : sx;
     double fy = turn ? ry : sy;
     double fz = turn ? rz : sz;
@@ -244,7 +243,6 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     NX[i] = kept ? ox : nx;
     NY[i] = kept ? oy : ny;
     NZ[i] = kept ? oz : nz;
-    DI[i] = kept ? d0 : dist;
     const double type = none != 0 ? 0.0 : (typeI != 0 ? 2.0 : 1.0);
     out.flag[i] = inr != 0 ? 4.0 + type + sliding : 0.0;
 

@@ -30,7 +30,7 @@ struct LaneBinderStep {  // one direction of the binder (BurgersPropagator or th
 
 struct ElasticLaneInput {
   // the aggregate history of each pair, read and updated
-  double *fn, *fsx, *fsy, *fsz, *nx, *ny, *nz, *distance;
+  double *fn, *fsx, *fsy, *fsz, *nx, *ny, *nz;  // (the distance: out.dist)
   // the binder history (LaneBinder other than None)
   double *bfn, *buk, *bsx, *bsy, *bsz, *bkx, *bky, *bkz;
   double Lx, Ly, Lz, step;                       // cell and shear step

@@ -182,7 +182,7 @@ void Engine::Impl::contact_forces(double dt) {
     const int b = store.b[k];
     const int contact = static_cast<int>(std::count_if(store.flag.begin(), store.flag.begin() + k,
                                                        [](std::uint8_t f) { return (f & kInRange) != 0; }));
-    const double gap = store.agg.distance[k] - (p.radius[a] + p.radius[b]);
+    const double gap = geom().min_image(p.pos[b] - p.pos[a]).norm() - (p.radius[a] + p.radius[b]);
     const std::string what =
         nan ? fmt::format("cycle {}: contact {} (particles {} and {}): force is not finite (NaN or infinite)",
                           s.cycle + 1, contact + 1, a + 1, b + 1)

@@ -47,7 +47,6 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   in.nx = h.nx.data();
   in.ny = h.ny.data();
   in.nz = h.nz.data();
-  in.distance = h.distance.data();
   in.Lx = g.L.x();
   in.Ly = g.L.y();
   in.Lz = g.L.z();
@@ -144,6 +143,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     const int n = std::min(kLanes, k_hi - k0);
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
+    if (record)  // only the outputs read the distance (a redone pair's is the redo's)
+      for (int i = 0; i < n; ++i) h.distance[k0 + i] = out.dist[i];
     if (out.any_redo != 0)
       for (int i = 0; i < n; ++i)
         if (out.redo[i] != 0) redo(i, k0 + i, out);

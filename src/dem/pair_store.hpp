@@ -23,7 +23,7 @@ struct AggregateHistory {
   double fn = 0;                     // ContactState::fn_agg
   Vec3 fs = Vec3::Zero();            // ContactState::fs_agg
   Vec3 normal = Vec3::Zero();        // ContactState::last_normal, and the output normal
-  double distance = 0;               // centre distance D of the last update (output gap and branch)
+  double distance = 0;               // centre distance D of the last recording cycle (output gap, branch)
 };
 
 // What a law other than the built-in one returned for a pair (the built-in law's is its history).
