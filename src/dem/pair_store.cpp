@@ -59,9 +59,6 @@ void shape(PairStore& s, int np) {
   for (std::size_t k = s.b.size(); k-- > 0;) s.bfirst[s.b[k]] = s.a[k];
 }
 
-}  // namespace
-
-namespace {
 // v[i] ← v[from[i]] (zero where from[i] < 0), through `spare`, which is left with v's old storage.
 template <class V>
 void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {

@@ -111,7 +111,11 @@ struct PairStore {
   LargeVector<int> from;
   LargeVector<double> spare;
   LargeVector<std::uint8_t> spare_flag;
-  void release_scratch() { from = {}, spare = {}, spare_flag = {}; }
+  void release_scratch() {
+    from = {};
+    spare = {};
+    spare_flag = {};
+  }
 
   int size() const { return static_cast<int>(b.size()); }
   int particles() const { return first.empty() ? 0 : static_cast<int>(first.size()) - 1; }

@@ -26,7 +26,8 @@ struct Particles {
   LargeVector<Vec3> pos;             // centre, in [0, lx) × [0, ly) × [0, lz)
   LargeVector<Vec3> vel;             // translational velocity minus the affine field ė·x
   LargeVector<Vec3> spin;            // angular velocity
-  LargeVector<Vec3> force, torque;   // resultant of the last cycle (contacts, damping, gravity)
+  LargeVector<Vec3> force, torque;   // resultant of the last cycle's contacts (their damping included;
+                                     // the motion adds gravity)
   LargeVector<double> radius, mass, inertia;
   LargeVector<std::int8_t> size_type, surf_type;  // 1..5
   LargeVector<std::uint8_t> fixed;   // bit k set: component k of (vx vy vz wx wy wz) is held
