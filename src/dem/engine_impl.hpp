@@ -8,6 +8,8 @@
 
 #include "dem/cell.hpp"
 #include "dem/contact_detection.hpp"
+#include "dem/deferred_sums.hpp"
+#include "dem/thread_balance.hpp"
 #include "dem/pair_store.hpp"
 #include "dem/pair_sums.hpp"
 #include "dem/engine.hpp"
@@ -41,7 +43,9 @@ struct Engine::Impl {
   // keeps the last measured value, as nothing reads it before the next measuring cycle).
   bool stress_due = true;
 
-  std::vector<std::vector<Deferred>> deferred;
+  ThreadBalance balance;  // the split of the pair loop among its threads
+  std::vector<ThreadPairs> range_pairs;  // per thread range, kept until the next list build
+  DeferredSums deferred;
   std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order
   mutable std::vector<int> contact_pair;  // contact i → its pair (views)
   mutable bool contact_index_valid = false;

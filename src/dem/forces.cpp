@@ -30,15 +30,13 @@ double stiffness_damping_beta(const Settings& st, double dt) {
   return std::min(beta, cap);
 }
 
-// Particles [lo, hi) of one thread. A particle whose first listed partner lies below lo gets its
-// sums from an earlier thread first: its contributions here are deferred.
 }  // namespace
 
 template <bool Generic, bool Binder, bool Damp>
 void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  PairSums sums(p, st, lo, deferred[t], stress_due ? stress_parts.data() : nullptr);
+  PairSums sums(p, st, lo, deferred, t, stress_due ? stress_parts.data() : nullptr);
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   const double limit = s.set.overlap_limit;
@@ -128,47 +126,47 @@ void Engine::Impl::contact_forces(double dt) {
   set_damping_record(store, beta > 0 && record);
   contact_index_valid = false;
 
-  // Threads take whole blocks, balanced by their number of listed pairs.
   const int nblocks = (np + kBlock - 1) / kBlock;
   const int nt = std::max(1, std::min(threads, nblocks));
-  std::vector<int> bound(nt + 1, np);
-  bound[0] = 0;
-  for (int t = 1, blk = 0; t < nt; ++t) {
-    const long want = static_cast<long>(store.size()) * t / nt;
-    while (blk < nblocks && store.first[std::min(np, blk * kBlock)] < want) ++blk;
-    bound[t] = std::max(bound[t - 1], std::min(np, blk * kBlock));
-  }
+  const std::vector<int>& bound = balance.bounds(nt, store.first.data(), np, kBlock, rebuilds);
   stress_parts.assign(nblocks, {});
   deferred.resize(nt);
+  range_pairs.resize(nt);
   std::vector<PairTrouble> bad(nt);
 
 #pragma omp parallel num_threads(nt)
   {
-    const int t = omp_get_thread_num();
-#pragma omp for schedule(static)
-    for (int i = 0; i < np; ++i) {
-      p.force[i].setZero();
-      p.torque[i].setZero();
+    // (thread t takes the ranges t, t + T, ... should the runtime give fewer threads than asked)
+    const int t0 = omp_get_thread_num(), T = omp_get_num_threads();
+    for (int t = t0; t < nt; t += T) {
+      const int lo = bound[t], hi = bound[t + 1];
+      std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
+      std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
+      ThreadPairs& tp = range_pairs[t];
+      if (tp.list != rebuilds || tp.lo != lo || tp.k_lo != store.first[lo] || tp.k_hi != store.first[hi])
+        tp = thread_pairs(store, rebuilds, lo, store.first[lo], store.first[hi]);
+      deferred.begin(t, tp.defers);
     }
-    deferred[t].clear();
-    const int lo = bound[t], hi = bound[t + 1];
-    if (generic)
-      beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
-               : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
-    else if (lane_pair >= 0)
-      lane_pair_loop(t, lo, hi, dt, beta, bad[t]);
-    else if (binder_active)
-      beta > 0 ? pair_loop<false, true, true>(t, lo, hi, dt, beta, bad[t])
-               : pair_loop<false, true, false>(t, lo, hi, dt, beta, bad[t]);
-    else
-      beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
-               : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
+#pragma omp barrier
+    const double start = omp_get_wtime();
+    for (int t = t0; t < nt; t += T) {
+      const int lo = bound[t], hi = bound[t + 1];
+      if (generic)
+        beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
+                 : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
+      else if (lane_pair >= 0)
+        lane_pair_loop(t, lo, hi, dt, beta, bad[t]);
+      else if (binder_active)
+        beta > 0 ? pair_loop<false, true, true>(t, lo, hi, dt, beta, bad[t])
+                 : pair_loop<false, true, false>(t, lo, hi, dt, beta, bad[t]);
+      else
+        beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
+                 : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
+      deferred.finish(t);
+    }
+    balance.took(t0, omp_get_wtime() - start);
+    if (t0 == 0) deferred.add_all(p.force.data(), p.torque.data());
   }
-  for (int t = 1; t < nt; ++t)
-    for (const Deferred& e : deferred[t]) {
-      p.force[e.particle] += e.force;
-      p.torque[e.particle] += e.torque;
-    }
 
   PairTrouble worst;
   for (const PairTrouble& b : bad) {

@@ -125,8 +125,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   double* force = p.force.data()->data();
   double* torque = p.torque.data()->data();
   const int* bfirst = st.bfirst.data();
-  std::vector<Deferred>& later = deferred[t];
-  const bool all_own = lo == 0;
+  const ThreadPairs& own = range_pairs[t];
+  const int k_lo = st.first[lo], k_hi = st.first[hi];
   int block = -1;
   double sxx[3] = {}, syy[3] = {}, szz[3] = {};  // rows of the block's stress sum
   const auto store_stress = [&] {
@@ -138,9 +138,9 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
   };
 
   ElasticLaneOutput out;
-  const int k_lo = st.first[lo], k_hi = st.first[hi];
   for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
     const int n = std::min(kLanes, k_hi - k0);
+    const bool all_own = k0 >= own.own_from && k0 + n <= own.own_to;
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
     if (record)  // only the outputs read the distance (a redone pair's is the redo's)
@@ -183,16 +183,18 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
         force[3 * a] -= fbx, force[3 * a + 1] -= fby, force[3 * a + 2] -= fbz;
         torque[3 * a] += out.ta[0][i], torque[3 * a + 1] += out.ta[1][i], torque[3 * a + 2] += out.ta[2][i];
       } else {
-        later.push_back({static_cast<int>(a), -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
+        deferred.push(t, {static_cast<int>(a), -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
       }
       const long b = pb[k];
       if (all_own || bfirst[b] >= lo) {
         force[3 * b] += fbx, force[3 * b + 1] += fby, force[3 * b + 2] += fbz;
         torque[3 * b] += out.tb[0][i], torque[3 * b + 1] += out.tb[1][i], torque[3 * b + 2] += out.tb[2][i];
       } else {
-        later.push_back({static_cast<int>(b), Vec3(fbx, fby, fbz), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i])});
+        deferred.push(t, {static_cast<int>(b), Vec3(fbx, fby, fbz), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i])});
       }
     }
+    // the deferrals of the head (particles this thread is done with, as a rule): thread 0 may add them
+    if (k0 < own.own_from && k0 + kLanes >= own.own_from) deferred.publish(t);
   }
   if (stress_due && block >= 0) store_stress();
 }

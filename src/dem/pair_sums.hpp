@@ -11,6 +11,7 @@
 #include <array>
 #include <vector>
 
+#include "dem/deferred_sums.hpp"
 #include "dem/pair_store.hpp"
 #include "dem/state.hpp"
 
@@ -18,15 +19,10 @@ namespace asbal::dem {
 
 inline constexpr int kBlock = 128;  // particles a per stress partial sum
 
-struct Deferred {
-  int particle;
-  Vec3 force, torque;
-};
-
 class PairSums {
  public:
-  PairSums(Particles& p, const PairStore& st, int lo, std::vector<Deferred>& later, std::array<double, 9>* stress)
-      : force_(p.force.data()), torque_(p.torque.data()), bfirst_(st.bfirst.data()), lo_(lo), later_(later),
+  PairSums(Particles& p, const PairStore& st, int lo, DeferredSums& later, int t, std::array<double, 9>* stress)
+      : force_(p.force.data()), torque_(p.torque.data()), bfirst_(st.bfirst.data()), lo_(lo), t_(t), later_(later),
         stress_(stress) {}
 
   // Particles in ascending order; those without contacts may be left out.
@@ -57,13 +53,13 @@ class PairSums {
       fa_ -= fb;
       ta_ += ta;
     } else {
-      later_.push_back({a_, -fb, ta});
+      later_.push(t_, {a_, -fb, ta});
     }
     if (lo_ == 0 || bfirst_[b] >= lo_) {
       force_[b] += fb;
       torque_[b] += tb;
     } else {
-      later_.push_back({b, fb, tb});
+      later_.push(t_, {b, fb, tb});
     }
   }
 
@@ -82,8 +78,8 @@ class PairSums {
   Vec3* force_;
   Vec3* torque_;
   const int* bfirst_;
-  int lo_;
-  std::vector<Deferred>& later_;
+  int lo_, t_;
+  DeferredSums& later_;
   std::array<double, 9>* stress_;
   double sum_[9] = {};
   int a_ = 0, block_ = -1;

@@ -1,0 +1,66 @@
+#include "dem/deferred_sums.hpp"
+
+#include <thread>
+
+namespace asbal::dem {
+
+ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int k_lo, int k_hi) {
+  ThreadPairs tp{list, lo, k_lo, k_hi, k_lo, k_hi, 0};
+  if (lo == 0) return tp;
+  const int* bfirst = st.bfirst.data();
+  tp.own_to = k_lo;
+  int from = k_lo;
+  for (int k = k_lo; k <= k_hi; ++k) {
+    const int defers = k == k_hi ? 1 : (bfirst[st.a[k]] < lo) + (bfirst[st.b[k]] < lo);
+    if (defers == 0) continue;
+    if (k - from > tp.own_to - tp.own_from) tp.own_from = from, tp.own_to = k;
+    from = k + 1;
+    if (k < k_hi) tp.defers += defers;
+  }
+  return tp;
+}
+
+void DeferredSums::resize(int nt) {
+  if (nt == nt_) return;
+  q_ = std::make_unique<Queue[]>(nt);
+  nt_ = nt;
+}
+
+void DeferredSums::begin(int t, int defers) {
+  Queue& q = q_[t];
+  if (static_cast<int>(q.items.size()) < defers) q.items.resize(defers);
+  q.size = 0;
+  q.overflow.clear();
+  q.published.store(0, std::memory_order_relaxed);
+  q.finished.store(false, std::memory_order_relaxed);
+}
+
+void DeferredSums::finish(int t) {
+  publish(t);
+  q_[t].finished.store(true, std::memory_order_release);
+}
+
+void DeferredSums::add_all(Vec3* force, Vec3* torque) {
+  const auto add = [&](const Deferred& e) {
+    force[e.particle] += e.force;
+    torque[e.particle] += e.torque;
+  };
+  for (int u = 1; u < nt_; ++u) {
+    const Queue& q = q_[u];
+    for (int added = 0, idle = 0;;) {
+      // (finished is set after the last publish: once it reads true, published is final)
+      const bool finished = q.finished.load(std::memory_order_acquire);
+      const int n = q.published.load(std::memory_order_acquire);
+      for (; added < n; ++added) add(q.items[added]);
+      if (finished) break;
+      if (added < n) continue;
+      if (++idle % 4096 == 0) std::this_thread::yield();  // more threads than cores: let u run
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    for (const Deferred& e : q.overflow) add(e);
+  }
+}
+
+}  // namespace asbal::dem
