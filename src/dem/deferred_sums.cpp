@@ -1,5 +1,7 @@
 #include "dem/deferred_sums.hpp"
 
+#include <omp.h>
+
 #include <thread>
 
 namespace asbal::dem {
@@ -29,7 +31,7 @@ void DeferredSums::resize(int nt) {
 void DeferredSums::begin(int t, int defers) {
   Queue& q = q_[t];
   if (static_cast<int>(q.items.size()) < defers) q.items.resize(defers);
-  q.size = 0;
+  q.size = q.shown = 0;
   q.overflow.clear();
   q.published.store(0, std::memory_order_relaxed);
   q.finished.store(false, std::memory_order_relaxed);
@@ -40,7 +42,8 @@ void DeferredSums::finish(int t) {
   q_[t].finished.store(true, std::memory_order_release);
 }
 
-void DeferredSums::add_all(Vec3* force, Vec3* torque) {
+double DeferredSums::add_all(Vec3* force, Vec3* torque) {
+  double busy = 0;
   const auto add = [&](const Deferred& e) {
     force[e.particle] += e.force;
     torque[e.particle] += e.torque;
@@ -51,9 +54,13 @@ void DeferredSums::add_all(Vec3* force, Vec3* torque) {
       // (finished is set after the last publish: once it reads true, published is final)
       const bool finished = q.finished.load(std::memory_order_acquire);
       const int n = q.published.load(std::memory_order_acquire);
-      for (; added < n; ++added) add(q.items[added]);
+      if (added < n) {
+        const double start = omp_get_wtime();
+        for (; added < n; ++added) add(q.items[added]);
+        busy += omp_get_wtime() - start;
+        continue;
+      }
       if (finished) break;
-      if (added < n) continue;
       if (++idle % 4096 == 0) std::this_thread::yield();  // more threads than cores: let u run
 #if defined(__x86_64__) || defined(__i386__)
       __builtin_ia32_pause();
@@ -61,6 +68,7 @@ void DeferredSums::add_all(Vec3* force, Vec3* torque) {
     }
     for (const Deferred& e : q.overflow) add(e);
   }
+  return busy;
 }
 
 }  // namespace asbal::dem

@@ -46,15 +46,24 @@ class DeferredSums {
     if (q.size < static_cast<int>(q.items.size())) q.items[q.size++] = e;
     else q.overflow.push_back(e);
   }
-  void publish(int t) { q_[t].published.store(q_[t].size, std::memory_order_release); }
+  void publish(int t) {
+    Queue& q = q_[t];
+    q.shown = q.size;
+    q.published.store(q.size, std::memory_order_release);
+  }
+  // publish() once `batch` more have come (thread 0 then reads lines this thread has left)
+  void publish_every(int t, int batch) {
+    if (q_[t].size - q_[t].shown >= batch) publish(t);
+  }
   void finish(int t);  // thread t has no more
   // Thread 0 after its own pairs: adds every other thread's contributions, waiting for them.
-  void add_all(Vec3* force, Vec3* torque);
+  // Returns the seconds spent adding (not waiting).
+  double add_all(Vec3* force, Vec3* torque);
 
  private:
   struct alignas(64) Queue {
     std::vector<Deferred> items;  // its size stays fixed while the threads run
-    int size = 0;
+    int size = 0, shown = 0;  // (shown: the last published size)
     std::vector<Deferred> overflow;
     std::atomic<int> published{0};
     std::atomic<bool> finished{false};

@@ -165,7 +165,7 @@ void Engine::Impl::contact_forces(double dt) {
       deferred.finish(t);
     }
     balance.took(t0, omp_get_wtime() - start);
-    if (t0 == 0) deferred.add_all(p.force.data(), p.torque.data());
+    if (t0 == 0) balance.took(0, deferred.add_all(p.force.data(), p.torque.data()));  // its share of the work
   }
 
   PairTrouble worst;
