@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -117,12 +118,14 @@ void Engine::Impl::move(double dt) {
                         p.force.data()->data(), p.torque.data()->data(), p.mass.data(), p.inertia.data(),
                         p.radius.data(), rate, gravity.x(), gravity.y(), gravity.z(), dt, lo, hi, next};
     double bad = 0;
-#pragma omp parallel num_threads(threads) reduction(max : moved2_max, bad)
-    {
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      move_free(fm, static_cast<int>(static_cast<long>(np) * t / nt), static_cast<int>(static_cast<long>(np) * (t + 1) / nt),
-                moved2_max, bad);
-    }
+    // each thread moves the particles of its range in this cycle's pair loop (their sums are in its
+    // cache, and the split follows the threads' speeds)
+    const std::vector<int>& bound = balance.last();
+    if (bound.empty() || bound.back() != np) throw std::logic_error("motion: the pair loop's split is not this cycle's");
+    const int nt = static_cast<int>(bound.size()) - 1;
+#pragma omp parallel num_threads(nt) reduction(max : moved2_max, bad)
+    for (int t = omp_get_thread_num(); t < nt; t += omp_get_num_threads())
+      move_free(fm, bound[t], bound[t + 1], moved2_max, bad);
     if (bad != 0)  // find the first particle in trouble, as the general loop does
       for (int i = 0; i < np && bad_nan == INT_MAX && bad_move == INT_MAX; ++i) {
         const Vec3 du = p.vel[i] * dt, dr = p.spin[i] * dt;

@@ -13,6 +13,7 @@ class ThreadBalance {
   // The bounds b[0] = 0 ≤ … ≤ b[nt] = np for the list of build `list`, whose pairs of particle a
   // are [first[a], first[a + 1]); each bound a multiple of `block` (or np).
   const std::vector<int>& bounds(int nt, const int* first, int np, int block, long list);
+  const std::vector<int>& last() const { return bound_; }  // the bounds bounds() gave last
   // Thread t's range took `seconds` this cycle.
   void took(int t, double seconds) { busy_[t] += seconds; }
 
