@@ -51,7 +51,8 @@ double contact_range(const Particles& p, const LminTable& lmin) {
 }
 
 void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
-                        BinGrid& grid, PairList& out, double skin, std::size_t expected) {
+                        BinGrid& grid, PairList& out, double skin, std::size_t expected,
+                        const std::vector<int>* split) {
   const int np = p.size();
   out.a.clear();
   out.b.clear();
@@ -66,19 +67,22 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
   grid.shape(g, range, 2L * np);
   grid.fill(p.pos);
 
-  const int nt = std::max(1, threads);
+  std::vector<int> even;
+  if (!split || split->size() < 2 || split->back() != np) {
+    const int nt = std::max(1, threads);
+    for (int t = 0; t <= nt; ++t) even.push_back(static_cast<int>(static_cast<long>(np) * t / nt));
+    split = &even;
+  }
+  const int nt = static_cast<int>(split->size()) - 1;
   grid.thread_pairs.resize(nt);
 #pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const int T = omp_get_num_threads();
-    const int lo = static_cast<int>(static_cast<long>(np) * t / T);
-    const int hi = static_cast<int>(static_cast<long>(np) * (t + 1) / T);
+  for (int t = omp_get_thread_num(); t < nt; t += omp_get_num_threads()) {
+    const int lo = (*split)[t], hi = (*split)[t + 1];
     PairList& mine = t == 0 ? out : grid.thread_pairs[t];  // (thread 0's pairs are the list's start)
     mine.a.clear();
     mine.b.clear();
-    mine.a.reserve(expected / T + expected / (32 * T));
-    mine.b.reserve(expected / T + expected / (32 * T));
+    mine.a.reserve(expected / nt + expected / (32 * nt));
+    mine.b.reserve(expected / nt + expected / (32 * nt));
     std::vector<int> found;
     const bool images = skin > 0 && grid.n[0] >= 3 && grid.n[1] >= 3 && grid.n[2] >= 3;
     for (int a = lo; a < hi; ++a) {

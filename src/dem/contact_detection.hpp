@@ -58,10 +58,13 @@ struct BinGrid {
 };
 
 // Every pair within contact range (gap ≤ Lmin of the pair's surface types + tolerance) plus `skin`;
-// `expected`: about how many there will be (room is made for them at once).
+// `expected`: about how many there will be (room is made for them at once). Thread t lists the
+// pairs of particles [split[t], split[t + 1]) if a split is given (it must end at the particle
+// count), of an even share of them otherwise.
 // Throws std::runtime_error if an edge of the cell is not more than twice the largest range.
 void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeom& g, int threads,
-                        BinGrid& grid, PairList& out, double skin = 0, std::size_t expected = 0);
+                        BinGrid& grid, PairList& out, double skin = 0, std::size_t expected = 0,
+                        const std::vector<int>* split = nullptr);
 
 // The largest contact range 2·Rmax + Lmin,max (with tolerance).
 double contact_range(const Particles& p, const LminTable& lmin);
