@@ -33,7 +33,7 @@ const Packing& shuffled() {
   return p;
 }
 
-void same_for_threads(BenchMode mode, const Packing& packing = dense()) {
+void same_for_threads(BenchMode mode, const Packing& packing = dense(), int threads = 2) {
   const long cycles = testing::kSanitized ? 40 : 1000;  // sanitizer builds are ~100x slower
   Engine one = bench_engine(packing, mode);
   one.cycle(cycles);
@@ -42,7 +42,7 @@ void same_for_threads(BenchMode mode, const Packing& packing = dense()) {
     ASSERT_GT(one.measure().n_type2, 0);
   }
   Engine two = bench_engine(packing, mode);
-  two.set_threads(2);
+  two.set_threads(threads);
   two.cycle(cycles);
   EXPECT_TRUE(two.serialize() == one.serialize());
 }
@@ -52,6 +52,12 @@ TEST(Threads, BinderBitwiseAfter1000Cycles) { same_for_threads(BenchMode::Binder
 TEST(Threads, Asbal1995BitwiseAfter1000Cycles) { same_for_threads(BenchMode::Asbal1995); }
 TEST(Threads, ShuffledOrderElasticBitwise) { same_for_threads(BenchMode::Elastic, shuffled()); }
 TEST(Threads, ShuffledOrderBinderBitwise) { same_for_threads(BenchMode::Binder, shuffled()); }
+// more threads than this machine's two cores (four blocks of 128: three ranges, each deferring to
+// the ones before; thread 0 waits for the others' contributions while they may not be running)
+TEST(Threads, ThreeThreadsElasticBitwise) {
+  static const Packing p = testing::dense_packing(400);
+  same_for_threads(BenchMode::Elastic, p, 3);
+}
 
 }  // namespace
 }  // namespace asbal::dem
