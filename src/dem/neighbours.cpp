@@ -18,10 +18,11 @@ void Engine::Impl::update_neighbours() {
   // cell is small (the range + skin must stay below L/2)
   skin = std::min(0.1 * rmax, 0.999 * (0.5 * g.L.minCoeff() - range));
   if (!(skin > 0)) skin = 0;
-  // (the last pair loop's split, which follows the threads' speeds: the new list's will be alike)
+  // the search split as the last pair loop (it follows the threads' speeds), if that had these threads
   const std::vector<int>& split = balance.last();
+  const bool same_threads = static_cast<int>(split.size()) - 1 == std::min(threads, (s.p.size() + kBlock - 1) / kBlock);
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0,
-                     static_cast<int>(split.size()) == std::min(threads, (s.p.size() + kBlock - 1) / kBlock) + 1 ? &split : nullptr);
+                     same_threads ? &split : nullptr);
   if (store_current) {
     rebuild(store, listed, s.p.size(), threads);
   } else {
