@@ -1,6 +1,7 @@
 // The engine's private side, shared by the files that implement one step each.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <memory>
@@ -44,6 +45,9 @@ struct Engine::Impl {
   bool stress_due = true;
 
   ThreadBalance balance;  // the split of the pair loop among its threads
+  int pair_threads() const {  // the pair loop's threads: no more than its blocks of particles
+    return std::max(1, std::min(threads, (s.p.size() + kBlock - 1) / kBlock));
+  }
   std::vector<ThreadPairs> range_pairs;  // per thread range, kept until the next list build
   DeferredSums deferred;
   std::vector<std::array<double, 9>> stress_parts;  // per block of particles a, in block order

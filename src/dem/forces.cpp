@@ -127,7 +127,7 @@ void Engine::Impl::contact_forces(double dt) {
   contact_index_valid = false;
 
   const int nblocks = (np + kBlock - 1) / kBlock;
-  const int nt = std::max(1, std::min(threads, nblocks));
+  const int nt = pair_threads();
   const std::vector<int>& bound = balance.bounds(nt, store.first.data(), np, kBlock, rebuilds);
   stress_parts.assign(nblocks, {});
   deferred.resize(nt);

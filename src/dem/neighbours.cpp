@@ -20,7 +20,7 @@ void Engine::Impl::update_neighbours() {
   if (!(skin > 0)) skin = 0;
   // the search split as the last pair loop (it follows the threads' speeds), if that had these threads
   const std::vector<int>& split = balance.last();
-  const bool same_threads = static_cast<int>(split.size()) - 1 == std::min(threads, (s.p.size() + kBlock - 1) / kBlock);
+  const bool same_threads = static_cast<int>(split.size()) - 1 == pair_threads();
   find_contact_pairs(s.p, lmin, g, threads, grid, listed, skin, store_current ? store.b.size() : 0,
                      same_threads ? &split : nullptr);
   if (store_current) {
