@@ -6,8 +6,9 @@
 
 namespace asbal::dem {
 
-ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int k_lo, int k_hi) {
-  ThreadPairs tp{list, lo, k_lo, k_hi, k_lo, k_hi, 0};
+ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi) {
+  const int k_lo = st.first[lo], k_hi = st.first[hi];
+  ThreadPairs tp{list, lo, hi, k_lo, k_hi, 0};
   if (lo == 0) return tp;
   const int* bfirst = st.bfirst.data();
   tp.own_to = k_lo;

@@ -19,15 +19,16 @@ struct Deferred {
   Vec3 force, torque;
 };
 
-// A thread's pairs [k_lo, k_hi) (those of its particles from lo): how many of their contributions
-// it defers, and the longest run [own_from, own_to) of pairs with none (the head and the tail of
-// the pairs have them: the boxes next to the thread before, and the periodic wrap to particle 0).
+// The pairs of a thread's particles [lo, hi): how many of their contributions it defers, and the
+// longest run [own_from, own_to) of pairs with none (the head and the tail of the pairs have them:
+// the boxes next to the thread before, and the periodic wrap to particle 0).
 struct ThreadPairs {
   long list = -1;  // the Verlet list build these are for
-  int lo = -1, k_lo = -1, k_hi = -1;
+  int lo = -1, hi = -1;
   int own_from = 0, own_to = 0, defers = 0;
+  bool is_for(long l, int from, int to) const { return list == l && lo == from && hi == to; }
 };
-ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int k_lo, int k_hi);
+ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi);
 
 class DeferredSums {
  public:

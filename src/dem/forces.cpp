@@ -143,8 +143,7 @@ void Engine::Impl::contact_forces(double dt) {
       std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
       std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
       ThreadPairs& tp = range_pairs[t];
-      if (tp.list != rebuilds || tp.lo != lo || tp.k_lo != store.first[lo] || tp.k_hi != store.first[hi])
-        tp = thread_pairs(store, rebuilds, lo, store.first[lo], store.first[hi]);
+      if (!tp.is_for(rebuilds, lo, hi)) tp = thread_pairs(store, rebuilds, lo, hi);
       deferred.begin(t, tp.defers);
     }
 #pragma omp barrier

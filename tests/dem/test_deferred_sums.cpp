@@ -66,11 +66,14 @@ TEST(ThreadPairs, DeferralsAndTheLongestRunWithoutAgreeWithACount) {
       st.b.push_back(b);
       st.bfirst[b] = std::min(st.bfirst[b], a);
     }
+  st.first.assign(np + 1, 0);
+  for (int a : st.a) ++st.first[a + 1];
+  for (int i = 0; i < np; ++i) st.first[i + 1] += st.first[i];
   const int k_hi = static_cast<int>(st.a.size());
   int k_lo = 0;
   const int lo = 200;
   while (st.a[k_lo] < lo) ++k_lo;
-  const ThreadPairs tp = thread_pairs(st, 7, lo, k_lo, k_hi);
+  const ThreadPairs tp = thread_pairs(st, 7, lo, np);
   int defers = 0, best = 0;
   for (int k = k_lo, run = 0; k < k_hi; ++k) {
     const int here = (st.bfirst[st.a[k]] < lo) + (st.bfirst[st.b[k]] < lo);
@@ -78,7 +81,9 @@ TEST(ThreadPairs, DeferralsAndTheLongestRunWithoutAgreeWithACount) {
     run = here ? 0 : run + 1;
     best = std::max(best, run);
   }
-  EXPECT_EQ(tp.list, 7);
+  EXPECT_TRUE(tp.is_for(7, lo, np));
+  EXPECT_FALSE(tp.is_for(8, lo, np));  // another list
+  EXPECT_FALSE(tp.is_for(7, lo + 128, np));
   EXPECT_EQ(tp.defers, defers);
   EXPECT_GT(defers, 0);
   EXPECT_EQ(tp.own_to - tp.own_from, best);
@@ -87,7 +92,7 @@ TEST(ThreadPairs, DeferralsAndTheLongestRunWithoutAgreeWithACount) {
     EXPECT_GE(st.bfirst[st.b[k]], lo);
   }
   // the first thread defers nothing
-  const ThreadPairs first = thread_pairs(st, 7, 0, 0, k_lo);
+  const ThreadPairs first = thread_pairs(st, 7, 0, lo);
   EXPECT_EQ(first.defers, 0);
   EXPECT_EQ(first.own_from, 0);
   EXPECT_EQ(first.own_to, k_lo);
