@@ -8,9 +8,15 @@ namespace asbal::dem {
 
 ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi) {
   const int k_lo = st.first[lo], k_hi = st.first[hi];
-  ThreadPairs tp{list, lo, hi, k_lo, k_hi, 0};
+  ThreadPairs tp{list, lo, hi, k_lo, k_hi, 0, lo, hi};
   if (lo == 0) return tp;
   const int* bfirst = st.bfirst.data();
+  tp.done_to = lo;
+  for (int i = lo, from = lo; i <= hi; ++i) {
+    if (i < hi && bfirst[i] >= lo) continue;
+    if (i - from > tp.done_to - tp.done_from) tp.done_from = from, tp.done_to = i;
+    from = i + 1;
+  }
   tp.own_to = k_lo;
   int from = k_lo;
   for (int k = k_lo; k <= k_hi; ++k) {

@@ -21,11 +21,14 @@ struct Deferred {
 
 // The pairs of a thread's particles [lo, hi): how many of their contributions it defers, and the
 // longest run [own_from, own_to) of pairs with none (the head and the tail of the pairs have them:
-// the boxes next to the thread before, and the periodic wrap to particle 0).
+// the boxes next to the thread before, and the periodic wrap to particle 0). The longest run of
+// particles [done_from, done_to) whose sums the thread began has no pair with an earlier thread's
+// particle: their sums are complete when the thread's pairs are, and no other thread reads them.
 struct ThreadPairs {
   long list = -1;  // the Verlet list build these are for
   int lo = -1, hi = -1;
   int own_from = 0, own_to = 0, defers = 0;
+  int done_from = 0, done_to = 0;
   bool is_for(long l, int from, int to) const { return list == l && lo == from && hi == to; }
 };
 ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi);

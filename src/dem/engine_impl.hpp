@@ -19,6 +19,16 @@ namespace asbal::dem {
 
 struct PairTrouble {
   int nan = INT_MAX, overlap = INT_MAX;  // first pair of each kind
+  double gap = 0;                        // the overlapping pair's
+  void overlapping(int k, double g) {
+    if (k < overlap) overlap = k, gap = g;
+  }
+};
+
+struct FreeMotion;
+struct MovedBounds {  // of the particles contact_forces() moved
+  double moved2_max = 0;  // max |moved since the list build|²
+  double bad = 0;         // 1: some step is not finite or longer than the radius
 };
 
 struct Engine::Impl {
@@ -94,6 +104,13 @@ struct Engine::Impl {
   void index_contacts() const;       // contact_pair
   Contacts contact_list() const;     // with histories, for capture()
   void release_store();              // s.c ← the store (before a restore-like change)
+  // No particle fixed, 3-D, not general_motion (prepare()): the pair loop's threads move the
+  // particles as their sums complete (contact_forces()), and move() does the rest.
+  bool free_motion = false;
+  bool motion_is_free() const;       // motion.cpp
+  FreeMotion free_motion_step(double dt);  // motion.cpp: this step's, for move_free
+  MovedBounds free_moved;            // contact_forces(): of the particles it moved this cycle
+  CellGeom next_cell(double dt) const;  // motion.cpp: the cell after this step
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards
   void servo(const ServoTargets& t); // servo.cpp
   void add_particle(const Vec3& x, int isize, int isurf);  // generation.cpp

@@ -12,6 +12,7 @@
 
 #include "dem/asbal_law.hpp"
 #include "dem/engine_impl.hpp"
+#include "dem/free_motion.hpp"
 
 namespace asbal::dem {
 
@@ -104,7 +105,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       st.agg.set_geometry(k, n, geo.distance);
       flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(r.type) | (r.sliding ? kSliding : 0));
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
-      if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlap = std::min(bad.overlap, k);
+      if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlapping(k, geo.gap);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
       sums.add(b, fb, tqa, tqb, rsum * n);
     }
@@ -133,6 +134,11 @@ void Engine::Impl::contact_forces(double dt) {
   deferred.resize(nt);
   range_pairs.resize(nt);
   std::vector<PairTrouble> bad(nt);
+  std::vector<MovedBounds> moved(nt);
+  const FreeMotion motion = free_motion ? free_motion_step(dt) : FreeMotion{};
+  const auto move = [&](int from, int to, MovedBounds& m) {
+    if (free_motion) move_free(motion, from, to, m.moved2_max, m.bad);
+  };
 
 #pragma omp parallel num_threads(nt)
   {
@@ -162,15 +168,30 @@ void Engine::Impl::contact_forces(double dt) {
         beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
                  : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
       deferred.finish(t);
+      // MOTION of the particles whose sums are complete and that no other thread reads
+      move(range_pairs[t].done_from, range_pairs[t].done_to, moved[t]);
     }
     balance.took(t0, omp_get_wtime() - start);
-    if (t0 == 0) balance.took(0, deferred.add_all(p.force.data(), p.torque.data()));  // its share of the work
+    if (t0 == 0) {  // its share of the work: the deferred contributions, then the particles they complete
+      const double adding = deferred.add_all(p.force.data(), p.torque.data());
+      const double moving = omp_get_wtime();
+      for (int t = 1; t < nt; ++t) {
+        move(bound[t], range_pairs[t].done_from, moved[0]);
+        move(range_pairs[t].done_to, bound[t + 1], moved[0]);
+      }
+      balance.took(0, adding + omp_get_wtime() - moving);
+    }
+  }
+  free_moved = {};
+  for (const MovedBounds& m : moved) {
+    free_moved.moved2_max = std::max(free_moved.moved2_max, m.moved2_max);
+    free_moved.bad = std::max(free_moved.bad, m.bad);
   }
 
   PairTrouble worst;
   for (const PairTrouble& b : bad) {
     worst.nan = std::min(worst.nan, b.nan);
-    worst.overlap = std::min(worst.overlap, b.overlap);
+    if (b.overlap < worst.overlap) worst.overlapping(b.overlap, b.gap);
   }
   if (worst.nan != INT_MAX || worst.overlap != INT_MAX) {
     const bool nan = worst.nan <= worst.overlap;
@@ -179,7 +200,7 @@ void Engine::Impl::contact_forces(double dt) {
     const int b = store.b[k];
     const int contact = static_cast<int>(std::count_if(store.flag.begin(), store.flag.begin() + k,
                                                        [](std::uint8_t f) { return (f & kInRange) != 0; }));
-    const double gap = geom().min_image(p.pos[b] - p.pos[a]).norm() - (p.radius[a] + p.radius[b]);
+    const double gap = worst.gap;
     const std::string what =
         nan ? fmt::format("cycle {}: contact {} (particles {} and {}): force is not finite (NaN or infinite)",
                           s.cycle + 1, contact + 1, a + 1, b + 1)

@@ -154,7 +154,10 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     if (out.trouble != 0 || out.any_redo != 0)
       for (int i = 0; i < n; ++i) {
         if (out.flag[i] == 0) continue;
-        if (out.overlap[i] != 0) bad.overlap = std::min(bad.overlap, k0 + i);
+        if (out.overlap[i] != 0) {  // (the gap as the message gives it: these particles have not moved yet)
+          const int k = k0 + i, a = pa[k], b = pb[k];
+          bad.overlapping(k, g.min_image(p.pos[b] - p.pos[a]).norm() - (p.radius[a] + p.radius[b]));
+        }
         if (!std::isfinite(out.check[i])) bad.nan = std::min(bad.nan, k0 + i);
       }
     for (int i = 0; i < n; ++i) flag[k0 + i] = static_cast<std::uint8_t>(out.flag[i]);

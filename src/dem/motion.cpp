@@ -12,21 +12,9 @@
 
 #include "dem/elastic_lanes.hpp"
 #include "dem/engine_impl.hpp"
+#include "dem/free_motion.hpp"
 
 namespace asbal::dem {
-
-namespace {
-
-// The motion of particles [lo, hi) none of which is fixed, in 3-D, written for the vector units as
-// the general loop below does it (the same operations in the same order; CellGeom::wrap afterwards,
-// for the particles of a run that left the cell). bad: 1 if some particle's step is not finite or
-// longer than its radius.
-struct FreeMotion {
-  double *pos, *vel, *spin, *moved, *disp, *rot_save, *rotation;
-  const double *force, *torque, *mass, *inertia, *radius, *rate;
-  double gx, gy, gz, dt, lo, hi;
-  CellGeom next;
-};
 
 ASBAL_LANE_CLONES
 void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& bad) {
@@ -90,51 +78,60 @@ void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& 
   bad = std::max(bad, worst);
 }
 
+namespace {
+double damping_alpha(const Settings& st) {
+  return st.damp_mass ? 2.0 * st.damp_frac * (2.0 * M_PI * st.damp_freq) : 0.0;
+}
 }  // namespace
+
+CellGeom Engine::Impl::next_cell(double dt) const {
+  const double* rate = s.rate.data();
+  CellGeom next = geom();
+  for (int k = 0; k < 3; ++k) next.L[k] *= 1.0 + rate[k] * dt;
+  next.step = s.shear_step * (1.0 + rate[0] * dt) + 2.0 * rate[3] * s.cell.y() * dt;
+  return next;
+}
+
+bool Engine::Impl::motion_is_free() const {
+  const Particles& p = s.p;
+  return p.size() > 0 && !general_motion && !s.set.two_d &&
+         std::none_of(p.fixed.begin(), p.fixed.end(), [](std::uint8_t f) { return f != 0; });
+}
+
+FreeMotion Engine::Impl::free_motion_step(double dt) {
+  Particles& p = s.p;
+  const double alpha = damping_alpha(s.set);
+  const Vec3 g = s.set.gravity;
+  return {p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), moved_since_build.data()->data(),
+          p.disp_since_save.data()->data(), p.rot_since_save.data()->data(), p.rotation.data()->data(),
+          p.force.data()->data(), p.torque.data()->data(), p.mass.data(), p.inertia.data(),
+          p.radius.data(), s.rate.data(), g.x(), g.y(), g.z(), dt, 1.0 - 0.5 * alpha * dt,
+          1.0 / (1.0 + 0.5 * alpha * dt), next_cell(dt)};
+}
 
 void Engine::Impl::move(double dt) {
   Particles& p = s.p;
   const Settings& st = s.set;
   const double* rate = s.rate.data();
-  const double alpha = st.damp_mass ? 2.0 * st.damp_frac * (2.0 * M_PI * st.damp_freq) : 0.0;
+  const double alpha = damping_alpha(st);
   const double lo = 1.0 - 0.5 * alpha * dt, hi = 1.0 / (1.0 + 0.5 * alpha * dt);
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
-  double moved2_max = 0;
+  double moved2_max = free_moved.moved2_max;
   Vec3* moved = moved_since_build.data();
-
-  // the cell after this step: the particles are wrapped into it as they move
-  CellGeom next = geom();
-  for (int k = 0; k < 3; ++k) next.L[k] *= 1.0 + rate[k] * dt;
-  next.step = s.shear_step * (1.0 + rate[0] * dt) + 2.0 * rate[3] * s.cell.y() * dt;
+  CellGeom next = next_cell(dt);  // the particles are wrapped into it as they move
   const Vec3 gravity = st.gravity;
   const bool two_d = st.two_d;
 
-  const bool free = np > 0 && !general_motion && !two_d &&
-                    std::none_of(p.fixed.begin(), p.fixed.end(), [](std::uint8_t f) { return f != 0; });
-  if (free) {
-    const FreeMotion fm{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), moved->data(),
-                        p.disp_since_save.data()->data(), p.rot_since_save.data()->data(), p.rotation.data()->data(),
-                        p.force.data()->data(), p.torque.data()->data(), p.mass.data(), p.inertia.data(),
-                        p.radius.data(), rate, gravity.x(), gravity.y(), gravity.z(), dt, lo, hi, next};
-    double bad = 0;
-    // each thread moves the particles of its range in this cycle's pair loop (their sums are in its
-    // cache, and the split follows the threads' speeds)
-    const std::vector<int>& bound = balance.last();
-    if (bound.empty() || bound.back() != np) throw std::logic_error("motion: the pair loop's split is not this cycle's");
-    const int nt = static_cast<int>(bound.size()) - 1;
-#pragma omp parallel num_threads(nt) reduction(max : moved2_max, bad)
-    for (int t = omp_get_thread_num(); t < nt; t += omp_get_num_threads())
-      move_free(fm, bound[t], bound[t + 1], moved2_max, bad);
-    if (bad != 0)  // find the first particle in trouble, as the general loop does
-      for (int i = 0; i < np && bad_nan == INT_MAX && bad_move == INT_MAX; ++i) {
-        const Vec3 du = p.vel[i] * dt, dr = p.spin[i] * dt;
-        if (!std::isfinite(du.x() + du.y() + du.z() + dr.x() + dr.y() + dr.z())) bad_nan = i;
-        else if (dot3(du, du) > p.radius[i] * p.radius[i]) bad_move = i;
-      }
-  }
+  const bool free = free_motion;  // (then contact_forces() has moved them)
+  if (free && free_moved.bad != 0)  // find the first particle in trouble, as the general loop does
+    for (int i = 0; i < np && bad_nan == INT_MAX && bad_move == INT_MAX; ++i) {
+      const Vec3 du = p.vel[i] * dt, dr = p.spin[i] * dt;
+      if (!std::isfinite(du.x() + du.y() + du.z() + dr.x() + dr.y() + dr.z())) bad_nan = i;
+      else if (dot3(du, du) > p.radius[i] * p.radius[i]) bad_move = i;
+    }
 
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : bad_nan, bad_move) \
+#pragma omp parallel for schedule(static) num_threads(threads) if (!free) reduction(min : bad_nan, bad_move) \
     reduction(max : moved2_max)
   for (int i = 0; i < (free ? 0 : np); ++i) {
     const double m = p.mass[i];

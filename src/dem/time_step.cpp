@@ -14,6 +14,7 @@ BinderConstants as_given(const Burgers& b) { return {b.E1, b.eta1, b.E2, b.eta2}
 
 void Engine::Impl::prepare() {
   const Settings& st = s.set;
+  free_motion = motion_is_free();
   constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
   binder_active = false;
   bool lanes = true;

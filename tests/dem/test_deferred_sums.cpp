@@ -91,11 +91,25 @@ TEST(ThreadPairs, DeferralsAndTheLongestRunWithoutAgreeWithACount) {
     EXPECT_GE(st.bfirst[st.a[k]], lo);
     EXPECT_GE(st.bfirst[st.b[k]], lo);
   }
+  // the longest run of particles whose sums the thread began: none is paired with a particle below lo
+  int best_particles = 0;
+  for (int i = lo, run = 0; i < np; ++i) {
+    run = st.bfirst[i] >= lo ? run + 1 : 0;
+    best_particles = std::max(best_particles, run);
+  }
+  EXPECT_EQ(tp.done_to - tp.done_from, best_particles);
+  EXPECT_LT(best_particles, np - lo);  // (the head and the periodic wrap are paired below lo)
+  for (std::size_t k = 0; k < st.a.size(); ++k)
+    if (st.a[k] < lo) {
+      EXPECT_TRUE(st.b[k] < tp.done_from || st.b[k] >= tp.done_to) << st.a[k] << " " << st.b[k];
+    }
   // the first thread defers nothing
   const ThreadPairs first = thread_pairs(st, 7, 0, lo);
   EXPECT_EQ(first.defers, 0);
   EXPECT_EQ(first.own_from, 0);
   EXPECT_EQ(first.own_to, k_lo);
+  EXPECT_EQ(first.done_from, 0);
+  EXPECT_EQ(first.done_to, lo);
 }
 
 }  // namespace
