@@ -6,6 +6,16 @@
 
 namespace asbal::dem {
 
+namespace {
+// one turn of a busy wait for another thread (with more threads than cores, let it run)
+void wait_a_turn(int& turns) {
+  if (++turns % 4096 == 0) std::this_thread::yield();
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+}  // namespace
+
 ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi) {
   const int k_lo = st.first[lo], k_hi = st.first[hi];
   ThreadPairs tp{list, lo, hi, k_lo, k_hi, 0, lo, hi};
@@ -42,6 +52,7 @@ void DeferredSums::begin(int t, int defers) {
   q.overflow.clear();
   q.published.store(0, std::memory_order_relaxed);
   q.finished.store(false, std::memory_order_relaxed);
+  if (t == 0) added_.store(false, std::memory_order_relaxed);
 }
 
 void DeferredSums::finish(int t) {
@@ -68,14 +79,22 @@ double DeferredSums::add_all(Vec3* force, Vec3* torque) {
         continue;
       }
       if (finished) break;
-      if (++idle % 4096 == 0) std::this_thread::yield();  // more threads than cores: let u run
-#if defined(__x86_64__) || defined(__i386__)
-      __builtin_ia32_pause();
-#endif
+      wait_a_turn(idle);
     }
     for (const Deferred& e : q.overflow) add(e);
   }
+  added_.store(true, std::memory_order_release);
   return busy;
+}
+
+bool DeferredSums::all_finished() const {
+  for (int u = 1; u < nt_; ++u)
+    if (!q_[u].finished.load(std::memory_order_acquire)) return false;
+  return true;
+}
+
+void DeferredSums::wait_all_added() const {
+  for (int idle = 0; !added_.load(std::memory_order_acquire);) wait_a_turn(idle);
 }
 
 }  // namespace asbal::dem

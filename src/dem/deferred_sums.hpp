@@ -63,6 +63,8 @@ class DeferredSums {
   // Thread 0 after its own pairs: adds every other thread's contributions, waiting for them.
   // Returns the seconds spent adding (not waiting).
   double add_all(Vec3* force, Vec3* torque);
+  bool all_finished() const;    // every thread but 0 has finished (add_all() would not wait)
+  void wait_all_added() const;  // any thread: until add_all() has returned
 
  private:
   struct alignas(64) Queue {
@@ -74,6 +76,7 @@ class DeferredSums {
   };
   std::unique_ptr<Queue[]> q_;
   int nt_ = 0;
+  alignas(64) std::atomic<bool> added_{false};
 };
 
 }  // namespace asbal::dem

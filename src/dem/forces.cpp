@@ -154,6 +154,14 @@ void Engine::Impl::contact_forces(double dt) {
     }
 #pragma omp barrier
     const double start = omp_get_wtime();
+    bool added = false;
+    double waited = 0;  // (thread 0's, for the others' deferred contributions)
+    const auto add_deferred = [&] {
+      const double t_add = omp_get_wtime();
+      const double busy = deferred.add_all(p.force.data(), p.torque.data());
+      waited = omp_get_wtime() - t_add - busy;
+      added = true;
+    };
     for (int t = t0; t < nt; t += T) {
       const int lo = bound[t], hi = bound[t + 1];
       if (generic)
@@ -168,18 +176,20 @@ void Engine::Impl::contact_forces(double dt) {
         beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
                  : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
       deferred.finish(t);
+      // thread 0 adds the deferred contributions at once if the others are done (they may be
+      // waiting for them), else after moving its particles
+      if (t == 0 && deferred.all_finished()) add_deferred();
       // MOTION of the particles whose sums are complete and that no other thread reads
-      move(range_pairs[t].done_from, range_pairs[t].done_to, moved[t]);
+      move(range_pairs[t].done_from, range_pairs[t].done_to, moved[t0]);
     }
-    balance.took(t0, omp_get_wtime() - start);
-    if (t0 == 0) {  // its share of the work: the deferred contributions, then the particles they complete
-      const double adding = deferred.add_all(p.force.data(), p.torque.data());
+    if (t0 == 0 && !added) add_deferred();
+    balance.took(t0, omp_get_wtime() - start - waited);
+    for (int t = t0 == 0 ? T : t0; free_motion && t < nt; t += T) {  // the rest, once complete
+      deferred.wait_all_added();
       const double moving = omp_get_wtime();
-      for (int t = 1; t < nt; ++t) {
-        move(bound[t], range_pairs[t].done_from, moved[0]);
-        move(range_pairs[t].done_to, bound[t + 1], moved[0]);
-      }
-      balance.took(0, adding + omp_get_wtime() - moving);
+      move(bound[t], range_pairs[t].done_from, moved[t0]);
+      move(range_pairs[t].done_to, bound[t + 1], moved[t0]);
+      balance.took(t0, omp_get_wtime() - moving);
     }
   }
   free_moved = {};
