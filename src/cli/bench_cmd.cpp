@@ -27,6 +27,8 @@ struct Args {
   bool write_packing = false;
   double restitution = 0.5;
   double strain = 0;
+  long interleave = 0;
+  int rounds = 10;
 };
 
 nlohmann::json to_json(const dem::BenchResult& r) {
@@ -90,6 +92,43 @@ void strain_command(const Args& a) {
   write_json(a.json, out);
 }
 
+void interleaved_command(const Args& a, const std::vector<dem::BenchMode>& modes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int n : a.n)
+    for (dem::BenchMode m : modes) {
+      const long warmup = a.warmup >= 0 ? a.warmup : a.interleave;
+      const std::string s = dem::run_in_child([&] {
+        dem::BenchMaterial mt;
+        mt.restitution = a.restitution;
+        const dem::InterleavedResult r = dem::run_interleaved(dem::bench_packing(n, a.packing_dir, false), m,
+                                                              a.interleave, warmup, a.rounds, a.threads, mt);
+        nlohmann::json j{{"n", r.n}, {"mode", r.mode}, {"block_cycles", r.block}, {"rounds", a.rounds},
+                         {"counts", nlohmann::json::array()}};
+        for (std::size_t i = 0; i < r.threads.size(); ++i)
+          j["counts"].push_back({{"threads", r.threads[i]},
+                                 {"block_seconds", r.seconds[i]},
+                                 {"particle_cycles_per_s", r.rate(i)},
+                                 {"speedups", r.speedups(i)}});
+        return j.dump();
+      });
+      const auto j = nlohmann::json::parse(s);
+      fmt::print("N {} {}: {} rounds of {} cycles at each thread count in turn\n", n, j["mode"].get<std::string>(),
+                 a.rounds, a.interleave);
+      fmt::print("{:>7} {:>12} {:>9} {:>26}\n", "threads", "Mpart-cyc/s", "overall", "per round: median min max");
+      const double base = j["counts"][0]["particle_cycles_per_s"].get<double>();
+      for (const auto& c : j["counts"]) {
+        const auto sp = c["speedups"].get<std::vector<double>>();
+        const double median = sp.size() % 2 ? sp[sp.size() / 2] : 0.5 * (sp[sp.size() / 2 - 1] + sp[sp.size() / 2]);
+        fmt::print("{:>7} {:>12.3f} {:>9.3f} {:>14.3f} {:>5.3f} {:>5.3f}\n", c["threads"].get<int>(),
+                   c["particle_cycles_per_s"].get<double>() / 1e6, c["particle_cycles_per_s"].get<double>() / base,
+                   median, sp.front(), sp.back());
+      }
+      std::fflush(stdout);
+      out.push_back(j);
+    }
+  write_json(a.json, {{"cpus", sysconf(_SC_NPROCESSORS_ONLN)}, {"dt", dem::BenchMaterial{}.dt}, {"interleaved", out}});
+}
+
 void bench_command(const Args& a) {
   std::vector<dem::BenchMode> modes;
   if (a.mode == "all")
@@ -102,6 +141,7 @@ void bench_command(const Args& a) {
     return;
   }
   if (a.strain != 0) return strain_command(a);
+  if (a.interleave > 0) return interleaved_command(a, modes);
   nlohmann::json results = nlohmann::json::array();
   fmt::print("{:>8} {:>10} {:>3} {:>7} {:>9} {:>12} {:>12} {:>9} {:>6} {:>6} {:>9} {:>7} {:>9}\n", "N", "mode", "thr", "cycles",
              "best s", "Mpart-cyc/s", "per CPU-s", "contacts", "coord", "phi", "B/part", "listed", "rebuilds/1000");
@@ -157,6 +197,13 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--strain", a->strain,
                 "instead of timing: isotropic strain of each edge (negative: compression) over --cycles "
                 "(default 2000) in elastic mode; prints the mean pressure before and after");
+  b->add_option("--interleave", a->interleave,
+                "instead of a run per thread count: one engine whose cycles run in blocks of this many, at "
+                "each of --threads in turn (the machine's changing speed then falls on all alike); prints "
+                "each count's rate and its speed-up over the first count")
+      ->check(CLI::PositiveNumber);
+  b->add_option("--rounds", a->rounds, "with --interleave: blocks at each thread count (default 10)")
+      ->check(CLI::PositiveNumber);
   b->callback([a] { bench_command(*a); });
 }
 

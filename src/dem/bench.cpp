@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -110,6 +111,47 @@ BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int r
   r.solid_fraction = 1 - m.vma;
   r.peak_rss_bytes = peak_rss_bytes();
   r.peak_bytes_per_particle = r.peak_rss_bytes / r.n;
+  return r;
+}
+
+double InterleavedResult::rate(std::size_t i) const {
+  double total = 0;
+  for (double t : seconds[i]) total += t;
+  return total > 0 ? static_cast<double>(n) * static_cast<double>(block) * static_cast<double>(seconds[i].size()) / total
+                   : 0;
+}
+
+std::vector<double> InterleavedResult::speedups(std::size_t i) const {
+  std::vector<double> r;
+  for (std::size_t k = 0; k < seconds[i].size(); ++k) r.push_back(seconds[0][k] / seconds[i][k]);
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+InterleavedResult run_interleaved(Packing p, BenchMode mode, long block, long warmup, int rounds,
+                                  const std::vector<int>& threads, const BenchMaterial& mt) {
+  if (threads.empty() || block < 1 || rounds < 1)
+    throw std::invalid_argument("interleaved bench: needs thread counts, block >= 1 and rounds >= 1");
+  Engine e = bench_engine(p, mode, mt);
+  InterleavedResult r;
+  r.n = p.size();
+  p = Packing{};
+  r.mode = bench_mode_name(mode);
+  r.threads = threads;
+  r.block = block;
+  r.seconds.assign(threads.size(), {});
+  for (int t : threads) {
+    e.set_threads(t);
+    e.cycle(std::max(1L, warmup));
+  }
+  for (int k = 0; k < rounds; ++k)
+    for (std::size_t j = 0; j < threads.size(); ++j) {
+      const std::size_t i = k % 2 == 0 ? j : threads.size() - 1 - j;
+      e.set_threads(threads[i]);
+      const auto t0 = std::chrono::steady_clock::now();
+      e.cycle(block);
+      r.seconds[i].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
   return r;
 }
 

@@ -65,6 +65,23 @@ struct BenchResult {
 BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
                       const BenchMaterial& mat = {});
 
+// One engine whose cycles run in blocks of `block`, each block at the next of `threads` in turn (in
+// reverse order every other round), `rounds` times over: on a machine whose speed changes from one
+// second to the next, the thread counts are compared under the same conditions. Each count first
+// runs `warmup` cycles (the threads' split of the work settles).
+struct InterleavedResult {
+  int n = 0;
+  std::string mode;
+  std::vector<int> threads;
+  long block = 0;
+  std::vector<std::vector<double>> seconds;  // [count][round]: each block's wall-clock time
+  double rate(std::size_t i) const;          // particle-cycles per second of count i over all rounds
+  // the rounds' speed-ups of count i over count 0 (seconds[0][r] / seconds[i][r]), sorted
+  std::vector<double> speedups(std::size_t i) const;
+};
+InterleavedResult run_interleaved(Packing p, BenchMode mode, long block, long warmup, int rounds,
+                                  const std::vector<int>& threads, const BenchMaterial& mat = {});
+
 // The packing protocol of the benchmark for n spheres (packing.hpp defaults, seed fixed).
 PackingProtocol bench_protocol(int n);
 

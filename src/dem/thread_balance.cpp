@@ -24,8 +24,11 @@ void ThreadBalance::revise() {
 }
 
 const std::vector<int>& ThreadBalance::bounds(int nt, const int* first, int np, int block, long list) {
-  if (static_cast<int>(share_.size()) != nt) {
-    share_.assign(nt, 1.0 / nt);
+  if (static_cast<int>(share_.size()) != nt) {  // (the split last used with nt threads, if any)
+    if (!share_.empty()) kept_[static_cast<int>(share_.size())] = share_;
+    const auto it = kept_.find(nt);
+    if (it != kept_.end()) share_ = it->second;
+    else share_.assign(nt, 1.0 / nt);
     busy_.assign(nt, 0.0);
     pairs_.assign(nt, 0);
     list_ = -1;

@@ -4,6 +4,7 @@
 // rebuilt, and the results do not depend on it (deferred_sums.hpp).
 #pragma once
 
+#include <map>
 #include <vector>
 
 namespace asbal::dem {
@@ -20,6 +21,7 @@ class ThreadBalance {
  private:
   void revise();
   std::vector<double> share_;  // of the pairs, Σ = 1
+  std::map<int, std::vector<double>> kept_;  // the last shares of other thread counts
   std::vector<double> busy_;   // seconds since the split was set
   std::vector<long> pairs_;    // pairs per cycle of each range, times its cycles since
   std::vector<int> bound_;

@@ -28,6 +28,9 @@ TEST(ThreadBalance, SplitFollowsTheMeasuredRatesAtTheNextList) {
   EXPECT_EQ(bound[1], 512);  // the same list: the split holds
   bound = b.bounds(2, first.data(), np, block, 2);
   EXPECT_EQ(bound, (std::vector<int>{0, 608, np}));
+  // a run on one thread between: two threads take up the split they had
+  EXPECT_EQ(b.bounds(1, first.data(), np, block, 3), (std::vector<int>{0, np}));
+  EXPECT_EQ(b.bounds(2, first.data(), np, block, 4), (std::vector<int>{0, 608, np}));
 
   // no thread goes below half an even share, whatever it showed
   for (int list = 3; list < 20; ++list) {
