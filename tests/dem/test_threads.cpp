@@ -4,6 +4,7 @@
 // 200 spheres: two blocks of 128, one per thread.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "dem/bench.hpp"
@@ -57,6 +58,45 @@ TEST(Threads, ShuffledOrderBinderBitwise) { same_for_threads(BenchMode::Binder, 
 TEST(Threads, ThreeThreadsElasticBitwise) {
   static const Packing p = testing::dense_packing(400);
   same_for_threads(BenchMode::Elastic, p, 3);
+}
+
+}  // namespace
+}  // namespace asbal::dem
+
+namespace asbal::dem {
+namespace {
+
+// The thread count changed every 50 cycles (as bench --interleave does): still bitwise one thread's.
+TEST(Threads, SwitchingThreadCountsBitwise) {
+  const long block = testing::kSanitized ? 10 : 50;
+  Engine one = bench_engine(dense(), BenchMode::Binder);
+  one.cycle(6 * block);
+  Engine mixed = bench_engine(dense(), BenchMode::Binder);
+  for (int k = 0; k < 6; ++k) {
+    mixed.set_threads(k % 3 == 0 ? 1 : k % 3 == 1 ? 2 : 3);
+    mixed.cycle(block);
+  }
+  EXPECT_TRUE(mixed.serialize() == one.serialize());
+}
+
+// bench --interleave: every thread count gets one block per round, and its speed-ups are over the
+// first count's blocks of the same rounds.
+TEST(Bench, InterleavedRoundsAtEachCount) {
+  const InterleavedResult r = run_interleaved(dense(), BenchMode::Elastic, 5, 2, 3, {1, 2});
+  ASSERT_EQ(r.seconds.size(), 2u);
+  EXPECT_EQ(r.n, dense().size());
+  for (const auto& s : r.seconds) {
+    ASSERT_EQ(s.size(), 3u);
+    for (double t : s) EXPECT_GT(t, 0);
+  }
+  for (double x : r.speedups(0)) EXPECT_EQ(x, 1.0);
+  const std::vector<double> sp = r.speedups(1);
+  ASSERT_EQ(sp.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(sp.begin(), sp.end()));
+  EXPECT_DOUBLE_EQ(sp.front(), std::min({r.seconds[0][0] / r.seconds[1][0], r.seconds[0][1] / r.seconds[1][1],
+                                         r.seconds[0][2] / r.seconds[1][2]}));
+  const double total = r.seconds[1][0] + r.seconds[1][1] + r.seconds[1][2];
+  EXPECT_DOUBLE_EQ(r.rate(1), dense().size() * 5.0 * 3 / total);
 }
 
 }  // namespace
