@@ -1,5 +1,6 @@
 // The threads' deferred contributions: thread 0 adds them in the order one thread would (thread 1's
-// in order, then thread 2's), while the others still push; the pairs of a thread that defer nothing.
+// in order, then thread 2's), while the others still push, and the others see the sums once it has;
+// the pairs of a thread that defer nothing, and its particles no earlier thread pairs.
 #include <gtest/gtest.h>
 
 #include <climits>
@@ -26,17 +27,23 @@ TEST(DeferredSums, ThreadZeroAddsInThreadOrderWhileOthersPush) {
     for (int t = 0; t < kThreads; ++t) d.begin(t, room);
     std::vector<Vec3> force(3, Vec3(1, 2, 3)), torque(3, Vec3::Zero());
     std::vector<std::thread> others;
+    std::vector<Vec3> seen(kThreads, Vec3::Zero());  // what each other thread reads once all are added
+    EXPECT_FALSE(d.all_finished());
     for (int u = 1; u < kThreads; ++u)
-      others.emplace_back([&d, u] {
+      others.emplace_back([&d, &force, &seen, u] {
         for (int i = 0; i < kEach; ++i) {
           d.push(u, entry(u, i));
           if (i % 64 == 0) d.publish(u);
         }
         d.finish(u);
+        d.wait_all_added();
+        seen[u] = force[u % 3];
       });
     d.finish(0);
     d.add_all(force.data(), torque.data());
     for (auto& th : others) th.join();
+    EXPECT_TRUE(d.all_finished());
+    for (int u = 1; u < kThreads; ++u) EXPECT_EQ(seen[u], force[u % 3]) << "thread " << u;
 
     std::vector<Vec3> f(3, Vec3(1, 2, 3)), q(3, Vec3::Zero());  // one thread's order
     for (int u = 1; u < kThreads; ++u)
