@@ -164,7 +164,7 @@ double Engine::time_step() const { return impl_->dt(); }
 void Engine::Impl::step(double dt, const ServoTargets& targets) {
   stress_due = record || targets.any();
   update_neighbours();
-  contact_forces(dt);
+  contact_forces(dt);  // (and the motion of free particles, as their sums complete)
   move(dt);
   for (int k = 0; k < 3; ++k) s.strain[k] += s.rate[k] * dt;
   s.applied_rate = s.rate;

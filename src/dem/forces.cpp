@@ -2,6 +2,8 @@
 // contact range is a contact this cycle, the contact law updates its history, and its force goes to
 // the two particles. Each particle adds its contacts' forces in (a, b) order, and the stress sums
 // run per block of particles in block order, so the results do not depend on the thread count.
+// Where no particle is fixed (free_motion), the same pass makes the MOTION step of each particle as
+// soon as its sums are complete, on the thread whose cache holds it (free_motion.hpp).
 #include <omp.h>
 
 #include <algorithm>
@@ -136,7 +138,7 @@ void Engine::Impl::contact_forces(double dt) {
   std::vector<PairTrouble> bad(nt);
   std::vector<MovedBounds> moved(nt);
   const FreeMotion motion = free_motion ? free_motion_step(dt) : FreeMotion{};
-  const auto move = [&](int from, int to, MovedBounds& m) {
+  const auto move_range = [&](int from, int to, MovedBounds& m) {
     if (free_motion) move_free(motion, from, to, m.moved2_max, m.bad);
   };
 
@@ -180,15 +182,15 @@ void Engine::Impl::contact_forces(double dt) {
       // waiting for them), else after moving its particles
       if (t == 0 && deferred.all_finished()) add_deferred();
       // MOTION of the particles whose sums are complete and that no other thread reads
-      move(range_pairs[t].done_from, range_pairs[t].done_to, moved[t0]);
+      move_range(range_pairs[t].done_from, range_pairs[t].done_to, moved[t0]);
     }
     if (t0 == 0 && !added) add_deferred();
     balance.took(t0, omp_get_wtime() - start - waited);
     for (int t = t0 == 0 ? T : t0; free_motion && t < nt; t += T) {  // the rest, once complete
       deferred.wait_all_added();
       const double moving = omp_get_wtime();
-      move(bound[t], range_pairs[t].done_from, moved[t0]);
-      move(range_pairs[t].done_to, bound[t + 1], moved[t0]);
+      move_range(bound[t], range_pairs[t].done_from, moved[t0]);
+      move_range(range_pairs[t].done_to, bound[t + 1], moved[t0]);
       balance.took(t0, omp_get_wtime() - moving);
     }
   }
