@@ -19,7 +19,7 @@ namespace {
 
 struct Args {
   std::vector<int> n{512, 10000, 100000};
-  std::string mode = "all";
+  std::vector<std::string> mode{"all"};
   long cycles = 0, warmup = -1;
   int repeats = 2;
   std::vector<int> threads{1};
@@ -94,47 +94,50 @@ void strain_command(const Args& a) {
 
 void interleaved_command(const Args& a, const std::vector<dem::BenchMode>& modes) {
   nlohmann::json out = nlohmann::json::array();
-  for (int n : a.n)
-    for (dem::BenchMode m : modes) {
-      const long warmup = a.warmup >= 0 ? a.warmup : a.interleave;
-      const std::string s = dem::run_in_child([&] {
-        dem::BenchMaterial mt;
-        mt.restitution = a.restitution;
-        const dem::InterleavedResult r = dem::run_interleaved(dem::bench_packing(n, a.packing_dir, false), m,
-                                                              a.interleave, warmup, a.rounds, a.threads, mt);
-        nlohmann::json j{{"n", r.n}, {"mode", r.mode}, {"block_cycles", r.block}, {"rounds", a.rounds},
-                         {"counts", nlohmann::json::array()}};
-        for (std::size_t i = 0; i < r.threads.size(); ++i)
-          j["counts"].push_back({{"threads", r.threads[i]},
-                                 {"block_seconds", r.seconds[i]},
-                                 {"particle_cycles_per_s", r.rate(i)},
-                                 {"speedups", r.speedups(i)}});
-        return j.dump();
-      });
-      const auto j = nlohmann::json::parse(s);
-      fmt::print("N {} {}: {} rounds of {} cycles at each thread count in turn\n", n, j["mode"].get<std::string>(),
-                 a.rounds, a.interleave);
-      fmt::print("{:>7} {:>12} {:>9} {:>26}\n", "threads", "Mpart-cyc/s", "overall", "per round: median min max");
-      const double base = j["counts"][0]["particle_cycles_per_s"].get<double>();
-      for (const auto& c : j["counts"]) {
-        const auto sp = c["speedups"].get<std::vector<double>>();
-        const double median = sp.size() % 2 ? sp[sp.size() / 2] : 0.5 * (sp[sp.size() / 2 - 1] + sp[sp.size() / 2]);
-        fmt::print("{:>7} {:>12.3f} {:>9.3f} {:>14.3f} {:>5.3f} {:>5.3f}\n", c["threads"].get<int>(),
-                   c["particle_cycles_per_s"].get<double>() / 1e6, c["particle_cycles_per_s"].get<double>() / base,
-                   median, sp.front(), sp.back());
-      }
-      std::fflush(stdout);
-      out.push_back(j);
+  for (int n : a.n) {
+    const long warmup = a.warmup >= 0 ? a.warmup : a.interleave;
+    const std::string s = dem::run_in_child([&] {
+      dem::BenchMaterial mt;
+      mt.restitution = a.restitution;
+      const dem::InterleavedResult r =
+          dem::run_interleaved(dem::bench_packing(n, a.packing_dir, false), modes, a.interleave, warmup, a.rounds,
+                               a.threads, mt);
+      nlohmann::json j{{"n", r.n}, {"block_cycles", r.block}, {"rounds", a.rounds}, {"runs", nlohmann::json::array()}};
+      for (std::size_t i = 0; i < r.runs.size(); ++i)
+        j["runs"].push_back({{"mode", r.runs[i].mode},
+                             {"threads", r.runs[i].threads},
+                             {"block_seconds", r.runs[i].seconds},
+                             {"particle_cycles_per_s", r.rate(i)},
+                             {"ratios_to_first", r.ratios(i)}});
+      return j.dump();
+    });
+    const auto j = nlohmann::json::parse(s);
+    fmt::print("N {}: {} rounds of {} cycles of each run in turn; rates relative to the first run\n", n, a.rounds,
+               a.interleave);
+    fmt::print("{:>10} {:>3} {:>12} {:>9} {:>9} {:>26}\n", "mode", "thr", "Mpart-cyc/s", "rate/1st", "cost/1st",
+               "rate/1st by round: median min max");
+    const double base = j["runs"][0]["particle_cycles_per_s"].get<double>();
+    for (const auto& c : j["runs"]) {
+      const auto q = c["ratios_to_first"].get<std::vector<double>>();
+      const double median = q.size() % 2 ? q[q.size() / 2] : 0.5 * (q[q.size() / 2 - 1] + q[q.size() / 2]);
+      const double rel = c["particle_cycles_per_s"].get<double>() / base;
+      fmt::print("{:>10} {:>3} {:>12.3f} {:>9.3f} {:>9.3f} {:>14.3f} {:>5.3f} {:>5.3f}\n", c["mode"].get<std::string>(),
+                 c["threads"].get<int>(), c["particle_cycles_per_s"].get<double>() / 1e6, rel, 1 / rel, median,
+                 q.front(), q.back());
     }
+    std::fflush(stdout);
+    out.push_back(j);
+  }
   write_json(a.json, {{"cpus", sysconf(_SC_NPROCESSORS_ONLN)}, {"dt", dem::BenchMaterial{}.dt}, {"interleaved", out}});
 }
 
 void bench_command(const Args& a) {
   std::vector<dem::BenchMode> modes;
-  if (a.mode == "all")
-    modes = {dem::BenchMode::Elastic, dem::BenchMode::Binder, dem::BenchMode::Asbal1995};
-  else
-    modes = {dem::bench_mode(a.mode)};
+  for (const std::string& m : a.mode)
+    if (m == "all")
+      modes.insert(modes.end(), {dem::BenchMode::Elastic, dem::BenchMode::Binder, dem::BenchMode::Asbal1995});
+    else
+      modes.push_back(dem::bench_mode(m));
   ensure_packings(a);
   if (a.write_packing) {
     for (int n : a.n) fmt::print("{}/packing_{}.csv and .data\n", a.packing_dir, n);
@@ -179,7 +182,8 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--n", a->n, "particle counts, comma-separated (default 512,10000,100000)")
       ->delimiter(',')
       ->check(CLI::Range(2, 100'000'000));
-  b->add_option("--mode", a->mode, "elastic | binder | asbal1995 | all (default all)")
+  b->add_option("--mode", a->mode, "elastic | binder | asbal1995 | all, or several comma-separated (default all)")
+      ->delimiter(',')
       ->check(CLI::IsMember({"elastic", "binder", "asbal1995", "all"}));
   b->add_option("--cycles", a->cycles, "cycles per timed run (default 1e7/N, at least 10)")->check(CLI::PositiveNumber);
   b->add_option("--warmup", a->warmup, "cycles before timing (default cycles/5)")->check(CLI::NonNegativeNumber);
@@ -198,11 +202,11 @@ void add_bench_command(CLI::App& app) {
                 "instead of timing: isotropic strain of each edge (negative: compression) over --cycles "
                 "(default 2000) in elastic mode; prints the mean pressure before and after");
   b->add_option("--interleave", a->interleave,
-                "instead of a run per thread count: one engine whose cycles run in blocks of this many, at "
-                "each of --threads in turn (the machine's changing speed then falls on all alike); prints "
-                "each count's rate and its speed-up over the first count")
+                "instead of a process per run: one engine per mode, their cycles in blocks of this many, "
+                "each (mode, thread count) in turn (the machine's changing speed then falls on all alike); "
+                "prints each run's rate relative to the first")
       ->check(CLI::PositiveNumber);
-  b->add_option("--rounds", a->rounds, "with --interleave: blocks at each thread count (default 10)")
+  b->add_option("--rounds", a->rounds, "with --interleave: blocks of each (mode, thread count) (default 10)")
       ->check(CLI::PositiveNumber);
   b->callback([a] { bench_command(*a); });
 }

@@ -116,41 +116,43 @@ BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int r
 
 double InterleavedResult::rate(std::size_t i) const {
   double total = 0;
-  for (double t : seconds[i]) total += t;
-  return total > 0 ? static_cast<double>(n) * static_cast<double>(block) * static_cast<double>(seconds[i].size()) / total
-                   : 0;
+  for (double t : runs[i].seconds) total += t;
+  const double cycles = static_cast<double>(block) * static_cast<double>(runs[i].seconds.size());
+  return total > 0 ? static_cast<double>(n) * cycles / total : 0;
 }
 
-std::vector<double> InterleavedResult::speedups(std::size_t i) const {
+std::vector<double> InterleavedResult::ratios(std::size_t i) const {
   std::vector<double> r;
-  for (std::size_t k = 0; k < seconds[i].size(); ++k) r.push_back(seconds[0][k] / seconds[i][k]);
+  for (std::size_t k = 0; k < runs[i].seconds.size(); ++k) r.push_back(runs[0].seconds[k] / runs[i].seconds[k]);
   std::sort(r.begin(), r.end());
   return r;
 }
 
-InterleavedResult run_interleaved(Packing p, BenchMode mode, long block, long warmup, int rounds,
-                                  const std::vector<int>& threads, const BenchMaterial& mt) {
-  if (threads.empty() || block < 1 || rounds < 1)
-    throw std::invalid_argument("interleaved bench: needs thread counts, block >= 1 and rounds >= 1");
-  Engine e = bench_engine(p, mode, mt);
+InterleavedResult run_interleaved(Packing p, const std::vector<BenchMode>& modes, long block, long warmup,
+                                  int rounds, const std::vector<int>& threads, const BenchMaterial& mt) {
+  if (modes.empty() || threads.empty() || block < 1 || rounds < 1)
+    throw std::invalid_argument("interleaved bench: needs modes, thread counts, block >= 1 and rounds >= 1");
+  std::vector<Engine> engines;
+  for (BenchMode m : modes) engines.push_back(bench_engine(p, m, mt));
   InterleavedResult r;
   r.n = p.size();
   p = Packing{};
-  r.mode = bench_mode_name(mode);
-  r.threads = threads;
   r.block = block;
-  r.seconds.assign(threads.size(), {});
-  for (int t : threads) {
-    e.set_threads(t);
-    e.cycle(std::max(1L, warmup));
+  for (BenchMode m : modes)
+    for (int t : threads) r.runs.push_back({bench_mode_name(m), t, {}});
+  const auto engine_of = [&](std::size_t i) -> Engine& { return engines[i / threads.size()]; };
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    engine_of(i).set_threads(r.runs[i].threads);
+    engine_of(i).cycle(std::max(1L, warmup));
   }
   for (int k = 0; k < rounds; ++k)
-    for (std::size_t j = 0; j < threads.size(); ++j) {
-      const std::size_t i = k % 2 == 0 ? j : threads.size() - 1 - j;
-      e.set_threads(threads[i]);
+    for (std::size_t j = 0; j < r.runs.size(); ++j) {
+      const std::size_t i = k % 2 == 0 ? j : r.runs.size() - 1 - j;
+      Engine& e = engine_of(i);
+      e.set_threads(r.runs[i].threads);
       const auto t0 = std::chrono::steady_clock::now();
       e.cycle(block);
-      r.seconds[i].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      r.runs[i].seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
   return r;
 }

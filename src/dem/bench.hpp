@@ -65,22 +65,25 @@ struct BenchResult {
 BenchResult run_bench(Packing p, BenchMode mode, long cycles, long warmup, int repeats, int threads,
                       const BenchMaterial& mat = {});
 
-// One engine whose cycles run in blocks of `block`, each block at the next of `threads` in turn (in
-// reverse order every other round), `rounds` times over: on a machine whose speed changes from one
-// second to the next, the thread counts are compared under the same conditions. Each count first
-// runs `warmup` cycles (the threads' split of the work settles).
+// One engine per mode, all their cycles in blocks of `block`, each block at the next (mode, thread
+// count) in turn (in reverse order every other round), `rounds` times over: on a machine whose speed
+// changes from one second to the next, modes and thread counts are compared under the same
+// conditions. Each (mode, count) first runs `warmup` cycles (the threads' split of the work settles).
 struct InterleavedResult {
+  struct Run {
+    std::string mode;
+    int threads = 1;
+    std::vector<double> seconds;  // each round's block, wall clock
+  };
   int n = 0;
-  std::string mode;
-  std::vector<int> threads;
   long block = 0;
-  std::vector<std::vector<double>> seconds;  // [count][round]: each block's wall-clock time
-  double rate(std::size_t i) const;          // particle-cycles per second of count i over all rounds
-  // the rounds' speed-ups of count i over count 0 (seconds[0][r] / seconds[i][r]), sorted
-  std::vector<double> speedups(std::size_t i) const;
+  std::vector<Run> runs;      // modes × thread counts, the thread count varying fastest
+  double rate(std::size_t i) const;  // particle-cycles per second of run i over all rounds
+  // the rounds' rate ratios of run i to run 0 (seconds[0][r] / seconds[i][r]), sorted
+  std::vector<double> ratios(std::size_t i) const;
 };
-InterleavedResult run_interleaved(Packing p, BenchMode mode, long block, long warmup, int rounds,
-                                  const std::vector<int>& threads, const BenchMaterial& mat = {});
+InterleavedResult run_interleaved(Packing p, const std::vector<BenchMode>& modes, long block, long warmup,
+                                  int rounds, const std::vector<int>& threads, const BenchMaterial& mat = {});
 
 // The packing protocol of the benchmark for n spheres (packing.hpp defaults, seed fixed).
 PackingProtocol bench_protocol(int n);

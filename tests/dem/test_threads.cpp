@@ -79,24 +79,29 @@ TEST(Threads, SwitchingThreadCountsBitwise) {
   EXPECT_TRUE(mixed.serialize() == one.serialize());
 }
 
-// bench --interleave: every thread count gets one block per round, and its speed-ups are over the
-// first count's blocks of the same rounds.
-TEST(Bench, InterleavedRoundsAtEachCount) {
-  const InterleavedResult r = run_interleaved(dense(), BenchMode::Elastic, 5, 2, 3, {1, 2});
-  ASSERT_EQ(r.seconds.size(), 2u);
+// bench --interleave: every (mode, thread count) gets one block per round, and its ratios are over
+// the first run's blocks of the same rounds.
+TEST(Bench, InterleavedRoundsOfEachRun) {
+  const InterleavedResult r =
+      run_interleaved(dense(), {BenchMode::Elastic, BenchMode::Binder}, 5, 2, 3, std::vector<int>{1, 2});
+  ASSERT_EQ(r.runs.size(), 4u);
   EXPECT_EQ(r.n, dense().size());
-  for (const auto& s : r.seconds) {
-    ASSERT_EQ(s.size(), 3u);
-    for (double t : s) EXPECT_GT(t, 0);
+  EXPECT_EQ(r.runs[1].mode, "elastic");
+  EXPECT_EQ(r.runs[1].threads, 2);
+  EXPECT_EQ(r.runs[2].mode, "binder");
+  EXPECT_EQ(r.runs[2].threads, 1);
+  for (const auto& run : r.runs) {
+    ASSERT_EQ(run.seconds.size(), 3u);
+    for (double t : run.seconds) EXPECT_GT(t, 0);
   }
-  for (double x : r.speedups(0)) EXPECT_EQ(x, 1.0);
-  const std::vector<double> sp = r.speedups(1);
-  ASSERT_EQ(sp.size(), 3u);
-  EXPECT_TRUE(std::is_sorted(sp.begin(), sp.end()));
-  EXPECT_DOUBLE_EQ(sp.front(), std::min({r.seconds[0][0] / r.seconds[1][0], r.seconds[0][1] / r.seconds[1][1],
-                                         r.seconds[0][2] / r.seconds[1][2]}));
-  const double total = r.seconds[1][0] + r.seconds[1][1] + r.seconds[1][2];
-  EXPECT_DOUBLE_EQ(r.rate(1), dense().size() * 5.0 * 3 / total);
+  for (double x : r.ratios(0)) EXPECT_EQ(x, 1.0);
+  const std::vector<double> q = r.ratios(3);
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(q.begin(), q.end()));
+  const auto& s0 = r.runs[0].seconds;
+  const auto& s3 = r.runs[3].seconds;
+  EXPECT_DOUBLE_EQ(q.front(), std::min({s0[0] / s3[0], s0[1] / s3[1], s0[2] / s3[2]}));
+  EXPECT_DOUBLE_EQ(r.rate(3), dense().size() * 5.0 * 3 / (s3[0] + s3[1] + s3[2]));
 }
 
 }  // namespace
