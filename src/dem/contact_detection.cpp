@@ -146,9 +146,10 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
     }
   }
   for (int t = 1; t < nt; ++t) {
-    const PairList& q = grid.thread_pairs[t];
+    PairList& q = grid.thread_pairs[t];
     out.a.insert(out.a.end(), q.a.begin(), q.a.end());
     out.b.insert(out.b.end(), q.b.begin(), q.b.end());
+    q = PairList{};  // (kept, it would hold the peak memory of 10⁶ spheres on two threads above 1 GiB)
   }
 }
 

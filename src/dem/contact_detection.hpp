@@ -35,7 +35,7 @@ struct BinGrid {
   LargeVector<int> start;  // CSR: particles of bin k are items[start[k] .. start[k+1])
   LargeVector<int> items;
   // scratch of fill() and of the searches: each particle's bin, the pairs each thread but the first
-  // found (kept for the next search)
+  // found (given back once joined to the list)
   LargeVector<int> bin_of_item;
   std::vector<PairList> thread_pairs;
 
