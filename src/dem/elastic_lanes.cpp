@@ -50,9 +50,11 @@ inline void binder_step(const LaneBinderStep& e, double v, double& f, double& k)
   k = e.active != 0 ? nk : 0.0;
 }
 
-template <LaneBinder B, bool Cohesive>
-__attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, double limit, int k0, int n,
-                                                 ElasticLaneOutput& out) {
+// The law's second pass over a run; Kept: some lane of it is to be redone (its history is then
+// left as it was, for the redo), known from the first pass.
+template <LaneBinder B, bool Cohesive, bool Kept>
+__attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, double limit, int k0, int n,
+                                                    ElasticLaneOutput& out) {
   constexpr bool binder = B != LaneBinder::None;
   double* FN = in.fn + k0;
   double* FX = in.fsx + k0;
@@ -70,45 +72,14 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   double* KY = binder ? in.bky + k0 : nullptr;
   double* KZ = binder ? in.bkz + k0 : nullptr;
   const LaneBinderStep bn = in.normal, bs = in.shear;
-  const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, step = in.step;
-  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly, iLz = 1.0 / Lz;
   const double kn = in.kn, ks_dt = in.ks_dt, mu1 = in.mu_typeI, mu2 = in.mu_typeII, lmin = in.lmin, dt = in.dt;
   const double bkn = in.beta_kn, bks = in.beta_ks;
   const double coh_p = in.coh_p, coh_a = in.coh_a;
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
-  double any_redo = 0, trouble = 0;
+  double trouble = 0;
 
-  // Two passes, each with a shorter chain of dependent operations per lane than the whole law:
-  // more lanes are in flight at once.
-#pragma omp simd
-  for (int i = 0; i < n; ++i) {
-    // nearest image (CellGeom::min_image)
-    double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
-    const double ky = !(std::abs(dy) < 0.25 * Ly) ? std::floor(dy * iLy + 0.5) : 0.0;
-    dy -= ky * Ly;
-    dx -= ky * step;
-    const double kx = !(std::abs(dx) < 0.25 * Lx) ? std::floor(dx * iLx + 0.5) : 0.0;
-    dx -= kx * Lx;
-    const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz * iLz + 0.5) : 0.0;
-    dz -= kz * Lz;
-    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double inv = 1.0 / dist;
-    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-
-    // v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n
-    const double ux = out.u[0][i], uy = out.u[1][i], uz = out.u[2][i];
-    const double vx = (out.dv[0][i] + (in.rate0 * dx + in.rate3x2 * dy)) - (uy * nz - uz * ny);
-    const double vy = (out.dv[1][i] + in.rate1 * dy) - (uz * nx - ux * nz);
-    const double vz = (out.dv[2][i] + in.rate2 * dz) - (ux * ny - uy * nx);
-    const double vn = vx * nx + vy * ny + vz * nz;
-    out.n[0][i] = nx, out.n[1][i] = ny, out.n[2][i] = nz;
-    out.dist[i] = dist;
-    out.vn[i] = vn;
-    out.vt[0][i] = vx - vn * nx, out.vt[1][i] = vy - vn * ny, out.vt[2][i] = vz - vn * nz;
-  }
-
-#pragma omp simd reduction(max : any_redo, trouble)
+#pragma omp simd reduction(max : trouble)
   for (int i = 0; i < n; ++i) {
     const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
     const double dist = out.dist[i], vn = out.vn[i];
@@ -124,18 +95,13 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
     const double sx = FX[i], sy = FY[i], sz = FZ[i];
     const double c = ox * nx + oy * ny + oz * nz;
-    const double flipped = 1 + c < 1e-12 ? 1.0 : 0.0;
     const double inv1 = 1 / (1 + c);
     const Turn turning{inv1, ox + nx, oy + ny, oz + nz, nx, ny, nz};
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
     const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
     const bool turn = moved > 0;
-    // a normal reversed within one step has no unique rotation: the caller redoes the pair
-    const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
-    out.redo[i] = redo;
-    const bool kept = redo != 0;  // a redone pair's history stays as it was, for the redo
-    any_redo = std::max(any_redo, redo);
+    const bool kept = Kept && out.redo[i] != 0;  // a redone pair's history stays as it was, for the redo
     const double fn0 = FN[i];
     double fx = turn ? rx : sx;
     double fy = turn ? ry : sy;
@@ -274,8 +240,65 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     out.check[i] = check;
     trouble = std::max(trouble, inr * (overlap + (std::isfinite(check) ? 0.0 : 1.0)));
   }
-  out.any_redo = any_redo;
   out.trouble = trouble;
+}
+
+template <LaneBinder B, bool Cohesive>
+__attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, double limit, int k0, int n,
+                                                 ElasticLaneOutput& out) {
+  const double* NX = in.nx + k0;
+  const double* NY = in.ny + k0;
+  const double* NZ = in.nz + k0;
+  const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, step = in.step;
+  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly, iLz = 1.0 / Lz;
+  const double lmin = in.lmin;
+  double any_redo = 0;
+
+  // Two passes, each with a shorter chain of dependent operations per lane than the whole law:
+  // more lanes are in flight at once.
+#pragma omp simd reduction(max : any_redo)
+  for (int i = 0; i < n; ++i) {
+    // nearest image (CellGeom::min_image)
+    double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
+    const double ky = !(std::abs(dy) < 0.25 * Ly) ? std::floor(dy * iLy + 0.5) : 0.0;
+    dy -= ky * Ly;
+    dx -= ky * step;
+    const double kx = !(std::abs(dx) < 0.25 * Lx) ? std::floor(dx * iLx + 0.5) : 0.0;
+    dx -= kx * Lx;
+    const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz * iLz + 0.5) : 0.0;
+    dz -= kz * Lz;
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+
+    // v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n
+    const double ux = out.u[0][i], uy = out.u[1][i], uz = out.u[2][i];
+    const double vx = (out.dv[0][i] + (in.rate0 * dx + in.rate3x2 * dy)) - (uy * nz - uz * ny);
+    const double vy = (out.dv[1][i] + in.rate1 * dy) - (uz * nx - ux * nz);
+    const double vz = (out.dv[2][i] + in.rate2 * dz) - (ux * ny - uy * nx);
+    const double vn = vx * nx + vy * ny + vz * nz;
+    out.n[0][i] = nx, out.n[1][i] = ny, out.n[2][i] = nz;
+    out.dist[i] = dist;
+    out.vn[i] = vn;
+    out.vt[0][i] = vx - vn * nx, out.vt[1][i] = vy - vn * ny, out.vt[2][i] = vz - vn * nz;
+
+    // a normal reversed within one step has no unique rotation: the caller redoes the pair
+    const double ra = out.ra[i], rb = out.rb[i], last = out.last[i];
+    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
+    const double none = dist - (ra + rb) > lmin ? 1.0 : 0.0;
+    const double ox = NX[i], oy = NY[i], oz = NZ[i];
+    const double flipped = 1 + (ox * nx + oy * ny + oz * nz) < 1e-12 ? 1.0 : 0.0;
+    const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
+    const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
+    out.redo[i] = redo;
+    any_redo = std::max(any_redo, redo);
+  }
+
+  out.any_redo = any_redo;
+  if (any_redo != 0)
+    law_pass<B, Cohesive, true>(in, limit, k0, n, out);
+  else
+    law_pass<B, Cohesive, false>(in, limit, k0, n, out);
 }
 
 // Without cohesion the contact areas are not evaluated (both sums leave fs_max as it is).
