@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -79,8 +78,13 @@ void move_free(const FreeMotion& m, int i0, int i1, double& moved2_max, double& 
 }
 
 namespace {
-double damping_alpha(const Settings& st) {
-  return st.damp_mass ? 2.0 * st.damp_frac * (2.0 * M_PI * st.damp_freq) : 0.0;
+// The mass-proportional damping's factors of the central-difference step: v ← (v·lo + F·Δt/m)·hi.
+struct MassDamping {
+  double lo, hi;
+};
+MassDamping mass_damping(const Settings& st, double dt) {
+  const double alpha = st.damp_mass ? 2.0 * st.damp_frac * (2.0 * M_PI * st.damp_freq) : 0.0;
+  return {1.0 - 0.5 * alpha * dt, 1.0 / (1.0 + 0.5 * alpha * dt)};
 }
 }  // namespace
 
@@ -100,21 +104,20 @@ bool Engine::Impl::motion_is_free() const {
 
 FreeMotion Engine::Impl::free_motion_step(double dt) {
   Particles& p = s.p;
-  const double alpha = damping_alpha(s.set);
+  const MassDamping d = mass_damping(s.set, dt);
   const Vec3 g = s.set.gravity;
   return {p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), moved_since_build.data()->data(),
           p.disp_since_save.data()->data(), p.rot_since_save.data()->data(), p.rotation.data()->data(),
           p.force.data()->data(), p.torque.data()->data(), p.mass.data(), p.inertia.data(),
-          p.radius.data(), s.rate.data(), g.x(), g.y(), g.z(), dt, 1.0 - 0.5 * alpha * dt,
-          1.0 / (1.0 + 0.5 * alpha * dt), next_cell(dt)};
+          p.radius.data(), s.rate.data(), g.x(), g.y(), g.z(), dt, d.lo, d.hi,
+          next_cell(dt)};
 }
 
 void Engine::Impl::move(double dt) {
   Particles& p = s.p;
   const Settings& st = s.set;
   const double* rate = s.rate.data();
-  const double alpha = damping_alpha(st);
-  const double lo = 1.0 - 0.5 * alpha * dt, hi = 1.0 / (1.0 + 0.5 * alpha * dt);
+  const auto [lo, hi] = mass_damping(st, dt);
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
   double moved2_max = free_moved.moved2_max;
