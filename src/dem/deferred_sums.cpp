@@ -48,53 +48,27 @@ void DeferredSums::resize(int nt) {
 void DeferredSums::begin(int t, int defers) {
   Queue& q = q_[t];
   if (static_cast<int>(q.items.size()) < defers) q.items.resize(defers);
-  q.size = q.shown = 0;
+  q.size = 0;
   q.overflow.clear();
-  q.published.store(0, std::memory_order_relaxed);
-  q.finished.store(false, std::memory_order_relaxed);
-  if (t == 0) added_.store(false, std::memory_order_relaxed);
+  q.added.store(false, std::memory_order_relaxed);
 }
 
-void DeferredSums::finish(int t) {
-  publish(t);
-  q_[t].finished.store(true, std::memory_order_release);
-}
-
-double DeferredSums::add_all(Vec3* force, Vec3* torque) {
-  double busy = 0;
+double DeferredSums::add_own(int t, Vec3* force, Vec3* torque) {
+  Queue& q = q_[t];
+  if (t == 0) {
+    q.added.store(true, std::memory_order_release);
+    return 0;
+  }
+  for (int idle = 0; !q_[t - 1].added.load(std::memory_order_acquire);) wait_a_turn(idle);
+  const double start = omp_get_wtime();
   const auto add = [&](const Deferred& e) {
     force[e.particle] += e.force;
     torque[e.particle] += e.torque;
   };
-  for (int u = 1; u < nt_; ++u) {
-    const Queue& q = q_[u];
-    for (int added = 0, idle = 0;;) {
-      // (finished is set after the last publish: once it reads true, published is final)
-      const bool finished = q.finished.load(std::memory_order_acquire);
-      const int n = q.published.load(std::memory_order_acquire);
-      if (added < n) {
-        const double start = omp_get_wtime();
-        for (; added < n; ++added) add(q.items[added]);
-        busy += omp_get_wtime() - start;
-        continue;
-      }
-      if (finished) break;
-      wait_a_turn(idle);
-    }
-    for (const Deferred& e : q.overflow) add(e);
-  }
-  added_.store(true, std::memory_order_release);
-  return busy;
-}
-
-bool DeferredSums::all_finished() const {
-  for (int u = 1; u < nt_; ++u)
-    if (!q_[u].finished.load(std::memory_order_acquire)) return false;
-  return true;
-}
-
-void DeferredSums::wait_all_added() const {
-  for (int idle = 0; !added_.load(std::memory_order_acquire);) wait_a_turn(idle);
+  for (int i = 0; i < q.size; ++i) add(q.items[i]);
+  for (const Deferred& e : q.overflow) add(e);
+  q.added.store(true, std::memory_order_release);
+  return omp_get_wtime() - start;
 }
 
 }  // namespace asbal::dem

@@ -1,8 +1,9 @@
 // The threads of a pair loop take consecutive particles [lo, hi). A particle whose first listed
 // partner lies below lo has its sums begun by an earlier thread: the later threads defer their
-// contributions to it. Each thread publishes its deferred contributions as it goes, and thread 0,
-// once its own pairs are done, adds them while the others still work: thread u's in order, after
+// contributions to it. Each thread adds its own deferred contributions once its pass is done and the
+// thread before it has added its own (thread 1 waits for thread 0's pass): thread u's in order, after
 // all of thread u − 1's, which is the order of one thread (so the sums do not depend on the count).
+// The contributions thus stay in the cache of the core that made them.
 #pragma once
 
 #include <atomic>
@@ -50,33 +51,20 @@ class DeferredSums {
     if (q.size < static_cast<int>(q.items.size())) q.items[q.size++] = e;
     else q.overflow.push_back(e);
   }
-  void publish(int t) {
-    Queue& q = q_[t];
-    q.shown = q.size;
-    q.published.store(q.size, std::memory_order_release);
-  }
-  // publish() once `batch` more have come (thread 0 then reads lines this thread has left)
-  void publish_every(int t, int batch) {
-    if (q_[t].size - q_[t].shown >= batch) publish(t);
-  }
-  void finish(int t);  // thread t has no more
-  // Thread 0 after its own pairs: adds every other thread's contributions, waiting for them.
-  // Returns the seconds spent adding (not waiting).
-  double add_all(Vec3* force, Vec3* torque);
-  bool all_finished() const;    // every thread but 0 has finished (add_all() would not wait)
-  void wait_all_added() const;  // any thread: until add_all() has returned
+  // Thread t once its pass is done: thread 0 marks its sums begun; a later thread waits for thread
+  // t − 1 to have added its own, adds its own, and marks them added. Then every sum of a particle
+  // ≥ lo of thread t whose pairs lie below hi is complete. Returns the seconds spent adding.
+  double add_own(int t, Vec3* force, Vec3* torque);
 
  private:
   struct alignas(64) Queue {
     std::vector<Deferred> items;  // its size stays fixed while the threads run
-    int size = 0, shown = 0;  // (shown: the last published size)
+    int size = 0;
     std::vector<Deferred> overflow;
-    std::atomic<int> published{0};
-    std::atomic<bool> finished{false};
+    alignas(64) std::atomic<bool> added{false};  // (on a line of its own: the next thread polls it)
   };
   std::unique_ptr<Queue[]> q_;
   int nt_ = 0;
-  alignas(64) std::atomic<bool> added_{false};
 };
 
 }  // namespace asbal::dem

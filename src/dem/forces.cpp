@@ -155,17 +155,10 @@ void Engine::Impl::contact_forces(double dt) {
       deferred.begin(t, tp.defers);
     }
 #pragma omp barrier
-    const double start = omp_get_wtime();
-    bool added = false;
-    double waited = 0;  // (thread 0's, for the others' deferred contributions)
-    const auto add_deferred = [&] {
-      const double t_add = omp_get_wtime();
-      const double busy = deferred.add_all(p.force.data(), p.torque.data());
-      waited = omp_get_wtime() - t_add - busy;
-      added = true;
-    };
     for (int t = t0; t < nt; t += T) {
       const int lo = bound[t], hi = bound[t + 1];
+      const ThreadPairs& tp = range_pairs[t];
+      const double start = omp_get_wtime();
       if (generic)
         beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
                  : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
@@ -177,21 +170,17 @@ void Engine::Impl::contact_forces(double dt) {
       else
         beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
                  : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
-      deferred.finish(t);
-      // thread 0 adds the deferred contributions at once if the others are done (they may be
-      // waiting for them), else after moving its particles
-      if (t == 0 && deferred.all_finished()) add_deferred();
-      // MOTION of the particles whose sums are complete and that no other thread reads
-      move_range(range_pairs[t].done_from, range_pairs[t].done_to, moved[t0]);
-    }
-    if (t0 == 0 && !added) add_deferred();
-    balance.took(t0, omp_get_wtime() - start - waited);
-    for (int t = t0 == 0 ? T : t0; free_motion && t < nt; t += T) {  // the rest, once complete
-      deferred.wait_all_added();
+      // MOTION of the particles whose sums are complete and that no other thread reads (thread 0,
+      // which defers nothing, lets the next thread add its deferred contributions first)
+      double adding = t == 0 ? deferred.add_own(0, p.force.data(), p.torque.data()) : 0;
+      move_range(tp.done_from, tp.done_to, moved[t0]);
+      const double waiting = omp_get_wtime();
+      if (t > 0) adding = deferred.add_own(t, p.force.data(), p.torque.data());
+      // then the rest, complete once this thread's deferred contributions are added
       const double moving = omp_get_wtime();
-      move_range(bound[t], range_pairs[t].done_from, moved[t0]);
-      move_range(range_pairs[t].done_to, bound[t + 1], moved[t0]);
-      balance.took(t0, omp_get_wtime() - moving);
+      move_range(lo, tp.done_from, moved[t0]);
+      move_range(tp.done_to, hi, moved[t0]);
+      balance.took(t0, waiting - start + adding + omp_get_wtime() - moving);
     }
   }
   free_moved = {};

@@ -14,9 +14,6 @@ namespace asbal::dem {
 
 namespace {
 
-// deferred contributions published at once for thread 0 to add (while this thread goes on)
-constexpr int kPublish = 512;
-
 LaneBinderStep lane_step(const BinderConstants& b, const std::optional<rheology::BurgersPropagator>& exact,
                          double inc) {
   LaneBinderStep e;
@@ -199,7 +196,6 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
         deferred.push(t, {static_cast<int>(b), Vec3(fbx, fby, fbz), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i])});
       }
     }
-    if (!all_own) deferred.publish_every(t, kPublish);
   }
   if (stress_due && block >= 0) store_stress();
 }

@@ -3,7 +3,7 @@
 // would use), and the stress goes to the partial sum of a's block of kBlock particles (unless the
 // stress is not due: stress = nullptr). A particle
 // whose first listed partner lies below lo has its sum begun by an earlier thread: its
-// contributions are deferred (deferred_sums.hpp: thread 0 adds them in thread order). (The vector pair loop,
+// contributions are deferred (deferred_sums.hpp: each thread adds its own, in thread order). (The vector pair loop,
 // forces_lanes.cpp, does the same in place: a copy of these rules that keeps its sums in memory.)
 #pragma once
 

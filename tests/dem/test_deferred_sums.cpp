@@ -1,8 +1,10 @@
-// The threads' deferred contributions: thread 0 adds them in the order one thread would (thread 1's
-// in order, then thread 2's), while the others still push, and the others see the sums once it has;
-// the pairs of a thread that defer nothing, and its particles no earlier thread pairs.
+// The threads' deferred contributions: each thread adds its own once the thread before it has, so
+// that they come in the order one thread would add them (thread 1's in order, then thread 2's), and
+// the last sees the complete sums; the pairs of a thread that defer nothing, and its particles no
+// earlier thread pairs.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <climits>
 #include <random>
 #include <thread>
@@ -19,31 +21,24 @@ Deferred entry(int u, int i) {
   return {i % 3, Vec3(v, -v, 0.5 * v), Vec3(v, 2 * v, -v)};
 }
 
-TEST(DeferredSums, ThreadZeroAddsInThreadOrderWhileOthersPush) {
+TEST(DeferredSums, EachThreadAddsItsOwnAfterTheThreadBeforeInThreadOrder) {
   constexpr int kThreads = 4, kEach = 5000;
   for (int room : {kEach, 100}) {  // room for all, and most of them in the overflow list
     DeferredSums d;
     d.resize(kThreads);
     for (int t = 0; t < kThreads; ++t) d.begin(t, room);
     std::vector<Vec3> force(3, Vec3(1, 2, 3)), torque(3, Vec3::Zero());
+    std::vector<Vec3> seen(2, Vec3::Zero());  // what the last thread reads once it has added
     std::vector<std::thread> others;
-    std::vector<Vec3> seen(kThreads, Vec3::Zero());  // what each other thread reads once all are added
-    EXPECT_FALSE(d.all_finished());
-    for (int u = 1; u < kThreads; ++u)
-      others.emplace_back([&d, &force, &seen, u] {
-        for (int i = 0; i < kEach; ++i) {
-          d.push(u, entry(u, i));
-          if (i % 64 == 0) d.publish(u);
-        }
-        d.finish(u);
-        d.wait_all_added();
-        seen[u] = force[u % 3];
+    for (int u = kThreads - 1; u >= 1; --u)  // (the last first: it would add first, were it not to wait)
+      others.emplace_back([&d, &force, &torque, &seen, u] {
+        for (int i = 0; i < kEach; ++i) d.push(u, entry(u, i));
+        EXPECT_GE(d.add_own(u, force.data(), torque.data()), 0.0);
+        if (u == kThreads - 1) seen = {force[u % 3], torque[u % 3]};
       });
-    d.finish(0);
-    d.add_all(force.data(), torque.data());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the others wait for thread 0
+    EXPECT_EQ(d.add_own(0, force.data(), torque.data()), 0.0);  // (it has nothing to add)
     for (auto& th : others) th.join();
-    EXPECT_TRUE(d.all_finished());
-    for (int u = 1; u < kThreads; ++u) EXPECT_EQ(seen[u], force[u % 3]) << "thread " << u;
 
     std::vector<Vec3> f(3, Vec3(1, 2, 3)), q(3, Vec3::Zero());  // one thread's order
     for (int u = 1; u < kThreads; ++u)
@@ -56,6 +51,8 @@ TEST(DeferredSums, ThreadZeroAddsInThreadOrderWhileOthersPush) {
       EXPECT_EQ(force[p], f[p]) << "room " << room << ", particle " << p;
       EXPECT_EQ(torque[p], q[p]) << "room " << room << ", particle " << p;
     }
+    EXPECT_EQ(seen[0], f[(kThreads - 1) % 3]);
+    EXPECT_EQ(seen[1], q[(kThreads - 1) % 3]);
   }
 }
 
