@@ -16,29 +16,6 @@ void wait_a_turn(int& turns) {
 }
 }  // namespace
 
-ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi) {
-  const int k_lo = st.first[lo], k_hi = st.first[hi];
-  ThreadPairs tp{list, lo, hi, k_lo, k_hi, 0, lo, hi};
-  if (lo == 0) return tp;
-  const int* bfirst = st.bfirst.data();
-  tp.done_to = lo;
-  for (int i = lo, from = lo; i <= hi; ++i) {
-    if (i < hi && bfirst[i] >= lo) continue;
-    if (i - from > tp.done_to - tp.done_from) tp.done_from = from, tp.done_to = i;
-    from = i + 1;
-  }
-  tp.own_to = k_lo;
-  int from = k_lo;
-  for (int k = k_lo; k <= k_hi; ++k) {
-    const int defers = k == k_hi ? 1 : (bfirst[st.a[k]] < lo) + (bfirst[st.b[k]] < lo);
-    if (defers == 0) continue;
-    if (k - from > tp.own_to - tp.own_from) tp.own_from = from, tp.own_to = k;
-    from = k + 1;
-    if (k < k_hi) tp.defers += defers;
-  }
-  return tp;
-}
-
 void DeferredSums::resize(int nt) {
   if (nt == nt_) return;
   q_ = std::make_unique<Queue[]>(nt);
@@ -51,6 +28,11 @@ void DeferredSums::begin(int t, int defers) {
   q.size = 0;
   q.overflow.clear();
   q.added.store(false, std::memory_order_relaxed);
+  if (t == 0) early_.store(false, std::memory_order_relaxed);
+}
+
+void DeferredSums::wait_early_rows() const {
+  for (int idle = 0; !early_.load(std::memory_order_acquire);) wait_a_turn(idle);
 }
 
 double DeferredSums::add_own(int t, Vec3* force, Vec3* torque) {

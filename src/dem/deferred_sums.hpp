@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "dem/pair_store.hpp"
+#include "dem/thread_pairs.hpp"
 #include "dem/vec3.hpp"
 
 namespace asbal::dem {
@@ -19,20 +19,6 @@ struct Deferred {
   int particle;
   Vec3 force, torque;
 };
-
-// The pairs of a thread's particles [lo, hi): how many of their contributions it defers, and the
-// longest run [own_from, own_to) of pairs with none (the head and the tail of the pairs have them:
-// the boxes next to the thread before, and the periodic wrap to particle 0). The longest run of
-// particles [done_from, done_to) whose sums the thread began has no pair with an earlier thread's
-// particle: their sums are complete when the thread's pairs are, and no other thread reads them.
-struct ThreadPairs {
-  long list = -1;  // the Verlet list build these are for
-  int lo = -1, hi = -1;
-  int own_from = 0, own_to = 0, defers = 0;
-  int done_from = 0, done_to = 0;
-  bool is_for(long l, int from, int to) const { return list == l && lo == from && hi == to; }
-};
-ThreadPairs thread_pairs(const PairStore& st, long list, int lo, int hi);
 
 class DeferredSums {
  public:
@@ -55,6 +41,10 @@ class DeferredSums {
   // t − 1 to have added its own, adds its own, and marks them added. Then every sum of a particle
   // ≥ lo of thread t whose pairs lie below hi is complete. Returns the seconds spent adding.
   double add_own(int t, Vec3* force, Vec3* torque);
+  // Thread 0, once its pass is past its rows [0, early) (ThreadPairs); the others wait for it
+  // before continuing their tails' sums.
+  void early_rows_done() { early_.store(true, std::memory_order_release); }
+  void wait_early_rows() const;
 
  private:
   struct alignas(64) Queue {
@@ -65,6 +55,7 @@ class DeferredSums {
   };
   std::unique_ptr<Queue[]> q_;
   int nt_ = 0;
+  alignas(64) std::atomic<bool> early_{false};
 };
 
 }  // namespace asbal::dem

@@ -39,7 +39,9 @@ template <bool Generic, bool Binder, bool Damp>
 void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  PairSums sums(p, st, lo, deferred, t, stress_due ? stress_parts.data() : nullptr);
+  const ThreadPairs& tp = range_pairs[t];
+  PairSums sums(p, st, tp, deferred, t, stress_due ? stress_parts.data() : nullptr);
+  const bool signals = t == 0 && range_pairs.size() > 1;
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   const double limit = s.set.overlap_limit;
@@ -53,6 +55,8 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
   const int* partner = st.b.data();
   std::uint8_t* flag = st.flag.data();
   for (int a = lo; a < hi; ++a) {
+    if (signals && a == tp.early) deferred.early_rows_done();
+    if (a == tp.tail_from && t > 0) deferred.wait_early_rows();
     sums.begin(a);
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
     const double ra = rad[a];
@@ -113,6 +117,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
     }
     sums.end();
   }
+  if (signals && hi <= tp.early) deferred.early_rows_done();
   sums.finish();
 }
 
@@ -135,6 +140,7 @@ void Engine::Impl::contact_forces(double dt) {
   stress_parts.assign(nblocks, {});
   deferred.resize(nt);
   range_pairs.resize(nt);
+  const int early = bound[1] / 2;  // (thread 0's rows below it have their pairs with the periodic wrap)
   std::vector<PairTrouble> bad(nt);
   std::vector<MovedBounds> moved(nt);
   const FreeMotion motion = free_motion ? free_motion_step(dt) : FreeMotion{};
@@ -151,7 +157,7 @@ void Engine::Impl::contact_forces(double dt) {
       std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
       std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
       ThreadPairs& tp = range_pairs[t];
-      if (!tp.is_for(rebuilds, lo, hi)) tp = thread_pairs(store, rebuilds, lo, hi);
+      if (!tp.is_for(rebuilds, lo, hi, early)) tp = thread_pairs(store, rebuilds, lo, hi, early);
       deferred.begin(t, tp.defers);
     }
 #pragma omp barrier

@@ -3,6 +3,7 @@
 // consecutive pairs in the vector units (elastic_lanes.hpp); the sums to particles and stress follow
 // in pair order, as in forces.cpp. A test compares the result with the general law's.
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <optional>
 
@@ -137,9 +138,22 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     }
   };
 
+  // thread 0 signals before its first run past row `early`; the others wait before the first run
+  // with a pair of row tail_from (thread_pairs.hpp)
+  int signal_at = t == 0 && range_pairs.size() > 1 ? st.first[own.early] : INT_MAX;
+  int wait_at = t > 0 && own.tail_from < hi ? st.first[own.tail_from] : INT_MAX;
+
   ElasticLaneOutput out;
   for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
     const int n = std::min(kLanes, k_hi - k0);
+    if (k0 >= signal_at) {
+      deferred.early_rows_done();
+      signal_at = INT_MAX;
+    }
+    if (k0 + n > wait_at) {
+      deferred.wait_early_rows();
+      wait_at = INT_MAX;
+    }
     const bool all_own = k0 >= own.own_from && k0 + n <= own.own_to;
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
@@ -182,14 +196,14 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
         }
       }
       // a's sum: its contributions as b came first (from pairs of lower a), then its own in order
-      if (all_own || bfirst[a] >= lo) {
+      if (all_own || own.begun_here(static_cast<int>(a), bfirst)) {
         force[3 * a] -= fbx, force[3 * a + 1] -= fby, force[3 * a + 2] -= fbz;
         torque[3 * a] += out.ta[0][i], torque[3 * a + 1] += out.ta[1][i], torque[3 * a + 2] += out.ta[2][i];
       } else {
         deferred.push(t, {static_cast<int>(a), -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
       }
       const long b = pb[k];
-      if (all_own || bfirst[b] >= lo) {
+      if (all_own || own.begun_here(static_cast<int>(b), bfirst)) {
         force[3 * b] += fbx, force[3 * b + 1] += fby, force[3 * b + 2] += fbz;
         torque[3 * b] += out.tb[0][i], torque[3 * b + 1] += out.tb[1][i], torque[3 * b + 2] += out.tb[2][i];
       } else {
@@ -197,6 +211,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
       }
     }
   }
+  if (signal_at != INT_MAX) deferred.early_rows_done();
   if (stress_due && block >= 0) store_stress();
 }
 

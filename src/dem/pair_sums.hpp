@@ -20,8 +20,9 @@ inline constexpr int kBlock = 128;  // particles a per stress partial sum
 
 class PairSums {
  public:
-  PairSums(Particles& p, const PairStore& st, int lo, DeferredSums& later, int t, std::array<double, 9>* stress)
-      : force_(p.force.data()), torque_(p.torque.data()), bfirst_(st.bfirst.data()), lo_(lo), t_(t), later_(later),
+  PairSums(Particles& p, const PairStore& st, const ThreadPairs& tp, DeferredSums& later, int t,
+           std::array<double, 9>* stress)
+      : force_(p.force.data()), torque_(p.torque.data()), bfirst_(st.bfirst.data()), tp_(tp), t_(t), later_(later),
         stress_(stress) {}
 
   // Particles in ascending order; those without contacts may be left out.
@@ -32,7 +33,7 @@ class PairSums {
       block_ = a / kBlock;
     }
     a_ = a;
-    own_ = bfirst_[a] >= lo_;
+    own_ = tp_.begun_here(a, bfirst_);
     fa_ = force_[a];
     ta_ = torque_[a];
   }
@@ -54,7 +55,7 @@ class PairSums {
     } else {
       later_.push(t_, {a_, -fb, ta});
     }
-    if (lo_ == 0 || bfirst_[b] >= lo_) {
+    if (tp_.lo == 0 || tp_.begun_here(b, bfirst_)) {
       force_[b] += fb;
       torque_[b] += tb;
     } else {
@@ -77,7 +78,8 @@ class PairSums {
   Vec3* force_;
   Vec3* torque_;
   const int* bfirst_;
-  int lo_, t_;
+  const ThreadPairs& tp_;
+  int t_;
   DeferredSums& later_;
   std::array<double, 9>* stress_;
   double sum_[9] = {};

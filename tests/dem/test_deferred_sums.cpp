@@ -1,12 +1,9 @@
 // The threads' deferred contributions: each thread adds its own once the thread before it has, so
 // that they come in the order one thread would add them (thread 1's in order, then thread 2's), and
-// the last sees the complete sums; the pairs of a thread that defer nothing, and its particles no
-// earlier thread pairs.
+// the last sees the complete sums.
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <climits>
-#include <random>
 #include <thread>
 
 #include "dem/deferred_sums.hpp"
@@ -54,66 +51,6 @@ TEST(DeferredSums, EachThreadAddsItsOwnAfterTheThreadBeforeInThreadOrder) {
     EXPECT_EQ(seen[0], f[(kThreads - 1) % 3]);
     EXPECT_EQ(seen[1], q[(kThreads - 1) % 3]);
   }
-}
-
-TEST(ThreadPairs, DeferralsAndTheLongestRunWithoutAgreeWithACount) {
-  // pairs (a, b), a < b, of 400 particles with partners up to 40 ahead and some periodic-wrap ones
-  std::mt19937 rng(3);
-  PairStore st;
-  const int np = 400;
-  st.bfirst.assign(np, INT_MAX);
-  for (int a = 0; a < np; ++a)
-    for (int j = 0; j < 4; ++j) {
-      const int b = (j == 3 && a < 30) ? np - 1 - static_cast<int>(rng() % 30) : a + 1 + static_cast<int>(rng() % 40);
-      if (b >= np || b <= a) continue;
-      st.a.push_back(a);
-      st.b.push_back(b);
-      st.bfirst[b] = std::min(st.bfirst[b], a);
-    }
-  st.first.assign(np + 1, 0);
-  for (int a : st.a) ++st.first[a + 1];
-  for (int i = 0; i < np; ++i) st.first[i + 1] += st.first[i];
-  const int k_hi = static_cast<int>(st.a.size());
-  int k_lo = 0;
-  const int lo = 200;
-  while (st.a[k_lo] < lo) ++k_lo;
-  const ThreadPairs tp = thread_pairs(st, 7, lo, np);
-  int defers = 0, best = 0;
-  for (int k = k_lo, run = 0; k < k_hi; ++k) {
-    const int here = (st.bfirst[st.a[k]] < lo) + (st.bfirst[st.b[k]] < lo);
-    defers += here;
-    run = here ? 0 : run + 1;
-    best = std::max(best, run);
-  }
-  EXPECT_TRUE(tp.is_for(7, lo, np));
-  EXPECT_FALSE(tp.is_for(8, lo, np));  // another list
-  EXPECT_FALSE(tp.is_for(7, lo + 128, np));
-  EXPECT_EQ(tp.defers, defers);
-  EXPECT_GT(defers, 0);
-  EXPECT_EQ(tp.own_to - tp.own_from, best);
-  for (int k = tp.own_from; k < tp.own_to; ++k) {
-    EXPECT_GE(st.bfirst[st.a[k]], lo);
-    EXPECT_GE(st.bfirst[st.b[k]], lo);
-  }
-  // the longest run of particles whose sums the thread began: none is paired with a particle below lo
-  int best_particles = 0;
-  for (int i = lo, run = 0; i < np; ++i) {
-    run = st.bfirst[i] >= lo ? run + 1 : 0;
-    best_particles = std::max(best_particles, run);
-  }
-  EXPECT_EQ(tp.done_to - tp.done_from, best_particles);
-  EXPECT_LT(best_particles, np - lo);  // (the head and the periodic wrap are paired below lo)
-  for (std::size_t k = 0; k < st.a.size(); ++k)
-    if (st.a[k] < lo) {
-      EXPECT_TRUE(st.b[k] < tp.done_from || st.b[k] >= tp.done_to) << st.a[k] << " " << st.b[k];
-    }
-  // the first thread defers nothing
-  const ThreadPairs first = thread_pairs(st, 7, 0, lo);
-  EXPECT_EQ(first.defers, 0);
-  EXPECT_EQ(first.own_from, 0);
-  EXPECT_EQ(first.own_to, k_lo);
-  EXPECT_EQ(first.done_from, 0);
-  EXPECT_EQ(first.done_to, lo);
 }
 
 }  // namespace
