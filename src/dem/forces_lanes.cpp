@@ -212,6 +212,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     }
   }
   if (signal_at != INT_MAX) deferred.early_rows_done();
+  if (wait_at != INT_MAX) deferred.wait_early_rows();  // (a tail without pairs of its own: before its motion)
   if (stress_due && block >= 0) store_stress();
 }
 

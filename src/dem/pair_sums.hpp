@@ -34,8 +34,8 @@ class PairSums {
     }
     a_ = a;
     own_ = tp_.begun_here(a, bfirst_);
-    fa_ = force_[a];
-    ta_ = torque_[a];
+    fa_ = own_ ? force_[a] : Vec3::Zero();  // (another thread's to write, else)
+    ta_ = own_ ? torque_[a] : Vec3::Zero();
   }
 
   // Force fb on b (−fb on a), moments ta on a and tb on b, stress arm from a to b.
