@@ -1,8 +1,6 @@
 #include "dem/thread_pairs.hpp"
 
 #include <algorithm>
-#include <climits>
-#include <vector>
 
 namespace asbal::dem {
 
