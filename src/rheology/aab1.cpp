@@ -8,7 +8,7 @@
 
 namespace asbal::rheology::aab1 {
 
-ShiftLaw shift_law() { return {Td_C, C1, C2, Ea_J_per_mol, Rgas_J_per_molK}; }
+ShiftLaw shift_law() { return {Td_C, C1, C2, Ea_J_per_mol, Rgas_J_per_molK, ShiftKind::wlf_arrhenius, {}}; }
 
 MasterCurve printed_master_curve() { return MasterCurve::christensen_anderson(Gg_Pa, omega_c_rad_s, R); }
 
