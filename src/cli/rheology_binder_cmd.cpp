@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <numbers>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/rheology_binder.hpp"
+#include "cli/rheology_shift_options.hpp"
 #include "rheology/aab1.hpp"
 #include "rheology/conversion.hpp"
 #include "rheology/master_curve.hpp"
@@ -51,8 +53,9 @@ struct MasterOpts {
   double Gg = rh::aab1::Gg_Pa, wc = rh::aab1::omega_c_rad_s, R = rh::aab1::R, v = 0.0, w = 1.0;
   double T = 25.0, Tref = 25.0;
   std::vector<double> freqs{10, 5, 2, 1, 0.5, 0.2, 0.1};
-  bool fit = false, free_shifts = false, json = false;
+  bool fit = false, free_shifts = false, fit_wlf = false, json = false;
   std::string data = kDefaultSweep;
+  ShiftLawOptions shift;
   CLI::Option *data_opt = nullptr, *v_opt = nullptr, *w_opt = nullptr, *f_opt = nullptr;
 };
 
@@ -62,7 +65,8 @@ void run_mastercurve(const MasterOpts& o) {
     throw std::invalid_argument("--v and --w belong to --model cam (CA has w = 1, v = log 2 / R)");
   const auto given = cam ? rh::MasterCurve::cam(o.Gg, o.wc, o.v_opt->count() ? o.v : std::log10(2.0) / o.R, o.w)
                          : rh::MasterCurve::christensen_anderson(o.Gg, o.wc, o.R);
-  const auto law = rh::aab1::shift_law();
+  if (o.fit_wlf && !(o.fit && o.free_shifts)) throw std::invalid_argument("--fit-wlf needs --fit --free-shifts");
+  const auto law = o.shift.resolve();
   const double log_a = law.log_shift(o.T, o.Tref);
   const double a = std::pow(10.0, log_a);
 
@@ -93,6 +97,10 @@ void run_mastercurve(const MasterOpts& o) {
 
   std::string note;
   const auto data = load_sweep(o.data, o.data_opt->count() > 0, note);
+  if (!is_aab1(data) && !o.shift.given() && !o.free_shifts)
+    throw std::invalid_argument(fmt::format(
+        "{}: give the binder's shift law (--shift-law and its constants) or --free-shifts; AAB-1's law is the default "
+        "only for AAB-1's data", o.data));
   const auto kind = cam ? rh::MasterCurveKind::cam : rh::MasterCurveKind::christensen_anderson;
   const auto fit = rh::fit_master_curve(data, law, o.Tref, kind, o.free_shifts);
   const auto shifted = rh::build_master_curve(data, law, o.Tref);
@@ -125,11 +133,14 @@ void run_mastercurve(const MasterOpts& o) {
     shifts.push_back({{"temperature_C", fit.temperatures_C[i]},
                       {"law_log_shift", law.log_shift(fit.temperatures_C[i], o.Tref)},
                       {"fit_log_shift", fit.log_shifts[i]}});
+  std::optional<rh::ShiftLaw> wlf;
+  if (o.fit_wlf) wlf = rh::fit_wlf(fit.temperatures_C, fit.log_shifts, o.Tref);
   if (o.json) {
-    fmt::print("{}\n", json{{"model", to_string(kind)},
+    json j{{"model", to_string(kind)},
                             {"data", note},
                             {"reference_C", o.Tref},
                             {"free_shifts", o.free_shifts},
+                            {"shift_law", law.describe()},
                             {"given", curve_json(given)},
                             {"given_misfit", {{"rms_log10_G", given_misfit.rms_log10_G},
                                               {"rms_phase_deg", given_misfit.rms_phase_deg}}},
@@ -137,12 +148,17 @@ void run_mastercurve(const MasterOpts& o) {
                             {"fitted_misfit", {{"rms_log10_G", fit.rms_log10_G}, {"rms_phase_deg", fit.rms_phase_deg}}},
                             {"shifts", shifts},
                             {"temperature_C", o.T},
-                            {"points", pts}}
-                           .dump(2));
+                            {"points", pts}};
+    if (wlf) j["fitted_wlf"] = {{"reference_C", o.Tref}, {"C1", wlf->C1}, {"C2_C", wlf->C2}};
+    fmt::print("{}\n", j.dump(2));
     return;
   }
   fmt::print("{} fit to {} ({} isotherms shifted to {:g} C by {}{})\n", to_string(kind), note, data.isotherms.size(),
-             o.Tref, "WLF above Td, Arrhenius below", o.free_shifts ? "; shifts then fitted freely" : "");
+             o.Tref, law.describe(), o.free_shifts ? "; shifts then fitted freely" : "");
+  if (wlf) {
+    const auto& w = *wlf;
+    fmt::print("WLF fitted to the free shifts, about {:g} C: C1 {:.6g}, C2 {:.6g} C\n", o.Tref, w.C1, w.C2);
+  }
   fmt::print("{:<22} {:>14} {:>14}\n", "", "given", "fitted");
   fmt::print("{:<22} {:>14} {:>14}\n", "Gg (Pa)", sci(given.Gg_Pa, 4), sci(fit.curve.Gg_Pa, 4));
   fmt::print("{:<22} {:>14} {:>14}\n", "wc (rad/s)", sci(given.omega_c_rad_s, 5), sci(fit.curve.omega_c_rad_s, 4));
@@ -200,6 +216,8 @@ void add_mastercurve(CLI::App& rheology) {
   sub->add_flag("--fit", o->fit, "fit the model to --data and print it beside the given (default: AAB-1 printed) one");
   sub->add_flag("--free-shifts", o->free_shifts,
                 "with --fit: also fit log a(T) of each isotherm (the reference isotherm's stays 0)");
+  sub->add_flag("--fit-wlf", o->fit_wlf, "with --fit --free-shifts: fit WLF constants about --reference to the shifts");
+  add_shift_law_options(sub, o->shift);
   add_data_option(sub, o->data, o->data_opt);
   sub->add_flag("--json", o->json, "print a JSON object instead of the text report");
   sub->footer(
@@ -449,6 +467,20 @@ rh::SweepData load_sweep(const std::string& path, bool given, std::string& note)
   return rh::read_sweep_file(path);
 }
 
+bool is_aab1(const rh::SweepData& d) {
+  const auto ref = rh::aab1::appendix_g_sweep();
+  if (d.isotherms.size() != ref.isotherms.size()) return false;
+  for (std::size_t i = 0; i < d.isotherms.size(); ++i) {
+    const auto &a = d.isotherms[i], &b = ref.isotherms[i];
+    if (a.temperature_C != b.temperature_C || a.points.size() != b.points.size()) return false;
+    for (std::size_t k = 0; k < a.points.size(); ++k)
+      if (a.points[k].frequency_Hz != b.points[k].frequency_Hz ||
+          std::abs(a.points[k].G_star_Pa / b.points[k].G_star_Pa - 1) > 1e-9 || a.points[k].phase_deg != b.points[k].phase_deg)
+        return false;
+  }
+  return true;
+}
+
 std::string sci(double x, int sig) {
   if (x == 0.0 || !std::isfinite(x)) return fmt::format("{}", x);
   const auto s = fmt::format("{:.{}e}", x, sig - 1);
@@ -474,6 +506,7 @@ void add_rheology_binder_commands(CLI::App& rheology) {
   add_prony(rheology);
   add_burgers(rheology);
   add_rheology_tables_command(rheology);
+  add_rheology_model_command(rheology);
 }
 
 }  // namespace asbal::cli

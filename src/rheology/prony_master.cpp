@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -206,6 +207,25 @@ PronyMasterFit fit_prony_master_free_shifts(const SweepData& data, const ShiftLa
   out.law.Td_C = Tref_C;
   for (std::size_t i = 0; i < shifts.size(); ++i) out.law.table.push_back({data.isotherms[i].temperature_C, shifts[i]});
   std::sort(out.law.table.begin(), out.law.table.end(), [](const FreeShift& a, const FreeShift& b) { return a.T_C < b.T_C; });
+  return out;
+}
+
+std::vector<ModulusPoint> master_curve_tail(const SweepData& data, const ShiftLaw& law, double Tref_C,
+                                            const PronyMasterOptions& opt) {
+  const auto mc = fit_master_curve(data, law, Tref_C, MasterCurveKind::cam, true);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (std::size_t i = 0; i < data.isotherms.size(); ++i)
+    for (const auto& p : data.isotherms[i].points) {
+      const double f = p.frequency_Hz * std::pow(10.0, mc.log_shifts[i]);
+      lo = std::min(lo, f), hi = std::max(hi, f);
+    }
+  std::vector<ModulusPoint> out;
+  for (double lf = std::log10(opt.f_min_Hz); lf <= std::log10(opt.f_max_Hz) + 1e-9; lf += 0.5) {
+    const double f = std::pow(10.0, lf);
+    if (f >= lo / 3 && f <= hi * 3) continue;
+    const double w = kTwoPi * f, G = mc.curve.G_star(w), d = mc.curve.phase_deg(w) / kDeg;
+    out.push_back({w, 3 * G * std::cos(d), 3 * G * std::sin(d)});
+  }
   return out;
 }
 

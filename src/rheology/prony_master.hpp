@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "rheology/master_curve.hpp"
 #include "rheology/prony.hpp"
 #include "rheology/shift.hpp"
 #include "rheology/sweep_data.hpp"
@@ -52,6 +53,12 @@ struct PronyMasterFit {
 };
 PronyMasterFit fit_prony_master_free_shifts(const SweepData& data, const ShiftLaw& start, double Tref_C,
                                             const PronyMasterOptions& opt = {});
+
+// Targets beyond the data: a CAM curve fitted to the isotherms (free shifts from `law`), sampled at
+// two points a decade over [f_min, f_max] reduced where the shifted data do not reach; so that the
+// series relaxes like a binder (viscous at low frequency, glassy at high) outside the measurements.
+std::vector<ModulusPoint> master_curve_tail(const SweepData& data, const ShiftLaw& law, double Tref_C,
+                                            const PronyMasterOptions& opt);
 
 // The series at T: every time multiplied by a(T)/a(Tref).
 PronySeries shifted(const PronySeries& s, const ShiftLaw& law, double Tref_C, double T_C);
