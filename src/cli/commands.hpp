@@ -13,5 +13,6 @@ void add_post_command(CLI::App& app);                    // post NAME.csv
 void add_bench_command(CLI::App& app);                   // bench
 void add_validate_command(CLI::App& app);                // validate
 void add_specimen_command(CLI::App& app);                // specimen GRADATION
+void add_lab_command(CLI::App& app);                     // lab dynamic-modulus | ...
 
 }  // namespace asbal::cli

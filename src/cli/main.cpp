@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   asbal::cli::add_bench_command(app);
   asbal::cli::add_validate_command(app);
   asbal::cli::add_specimen_command(app);
+  asbal::cli::add_lab_command(app);
 
   try {
     app.parse(argc, argv);

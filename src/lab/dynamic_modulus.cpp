@@ -47,6 +47,10 @@ DynamicModulusResult dynamic_modulus(dem::Engine& e, const DynamicModulusOptions
   DynamicModulusResult r;
   r.dt = e.time_step();
   e.zero_strains();
+  if (o.servo_gain > 0) {
+    e.set_servo_mode(1);
+    e.set_gain(o.servo_gain, 10 * o.strain_amplitude * omega);
+  }
   dem::ServoTargets lateral;
   if (o.lateral_servo) lateral.s11 = -o.confinement_Pa, lateral.s22 = -o.confinement_Pa;
   const long n = steps_per_period * o.cycles;

@@ -18,7 +18,7 @@ struct DynamicModulusOptions {
   int steps_per_period = 200;       // the time step is lowered to reach at least this
   double confinement_Pa = 0;        // lateral stress held (compression positive); 0: unconfined
   bool lateral_servo = true;        // hold the lateral stresses (else the lateral rates stay zero)
-  double servo_gain = 0;            // mode 1 gain (1/(Pa·s)); 0: from the specimen's stiffness estimate
+  double servo_gain = 0;            // > 0: velocity-mode gain (1/(Pa·s)), rates clipped at 10 ε0 ω; 0: the engine's servo as set
 };
 
 struct DynamicModulusSample {
