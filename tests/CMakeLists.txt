@@ -8,6 +8,7 @@ function(asbal_test_suite name)
   endif()
   add_executable(asbal_tests_${name} ${_src})
   target_link_libraries(asbal_tests_${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+  target_include_directories(asbal_tests_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   target_compile_definitions(asbal_tests_${name} PRIVATE
     ASBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASBAL_CLI="$<TARGET_FILE:asbal_cli>")
   add_dependencies(asbal_tests_${name} asbal_cli)  # CLI tests run the program

@@ -1,50 +1,25 @@
 // `asbal rheology mastercurve --fit` and `binder-model` on a binder that is not AAB-1: a synthetic
 // sweep made from a CAM curve and WLF constants of its own; the fit recovers them.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_run.hpp"
+
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Run {
-  int rc;
-  std::string out, err;
-};
-
-fs::path dir() {
-  const fs::path d = fs::path(testing::TempDir()) /
-                     ("asbal_model_cli_" + std::to_string(::getpid()) + "_" +
-                      testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Run asbal(const std::string& args) {
-  const fs::path d = dir();
-  const std::string cmd = std::string(ASBAL_CLI) + " " + args + " >" + (d / "out").string() + " 2>" + (d / "err").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "out"), slurp(d / "err")};
-}
+using asbal::testing::slurp;
+fs::path dir() { return asbal::testing::scratch("model_cli"); }
+asbal::testing::Run cli(const std::string& args) { return asbal::testing::run_cli(args, "model_cli"); }
 
 // CAM |G*| = Gg [1 + (wc/w)^v]^(-w/v), δ = 90 w / [1 + (w/wc)^v] at reduced ω = 2π f a(T), WLF about 20 °C
 // with C1 = 14.5, C2 = 131 °C: the constants the fit must give back.
@@ -69,7 +44,7 @@ fs::path synthetic_sweep() {
 
 TEST(BinderModelCli, MastercurveFitRecoversTheWlfConstantsOfAnotherBinder) {
   const auto data = synthetic_sweep();
-  const auto r = asbal("rheology mastercurve --fit --model cam --free-shifts --fit-wlf --reference 20 -T 20 --data " +
+  const auto r = cli("rheology mastercurve --fit --model cam --free-shifts --fit-wlf --reference 20 -T 20 --data " +
                        data.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -80,10 +55,10 @@ TEST(BinderModelCli, MastercurveFitRecoversTheWlfConstantsOfAnotherBinder) {
 
 TEST(BinderModelCli, OtherDataWithoutAShiftLawIsRefusedNamingTheFile) {
   const auto data = synthetic_sweep();
-  const auto r = asbal("rheology mastercurve --fit --data " + data.string());
+  const auto r = cli("rheology mastercurve --fit --data " + data.string());
   EXPECT_NE(r.rc, 0);
   EXPECT_THAT(r.err, HasSubstr(data.string() + ": give the binder's shift law"));
-  const auto b = asbal("rheology binder-model --data " + data.string());
+  const auto b = cli("rheology binder-model --data " + data.string());
   EXPECT_NE(b.rc, 0);
   EXPECT_THAT(b.err, HasSubstr("AAB-1's law is the default only for AAB-1's data"));
 }
@@ -91,7 +66,7 @@ TEST(BinderModelCli, OtherDataWithoutAShiftLawIsRefusedNamingTheFile) {
 TEST(BinderModelCli, BinderModelFileFromAnotherBinderReproducesItsSweepAndReadsBack) {
   const auto data = synthetic_sweep();
   const auto out = dir() / "b.json";
-  const auto r = asbal("rheology binder-model --reference 20 --fit-shift wlf --data " + data.string() + " -o " +
+  const auto r = cli("rheology binder-model --reference 20 --fit-shift wlf --data " + data.string() + " -o " +
                        out.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

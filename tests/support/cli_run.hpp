@@ -1,0 +1,48 @@
+// Running the asbal program from a test as a user would: a scratch directory of this process and test,
+// and the program's exit status, standard output and standard error.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace asbal::testing {
+
+// <tmp>/asbal_<tag>_<pid>_<test>: per process and test, since ctest runs tests in parallel.
+inline std::filesystem::path scratch(const std::string& tag) {
+  const auto d = std::filesystem::path(::testing::TempDir()) /
+                 ("asbal_" + tag + "_" + std::to_string(::getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Run {
+  int rc;
+  std::string out, err;
+};
+
+// `asbal ARGS` (the build's program), its output captured in the scratch directory of `tag`.
+inline Run run_cli(const std::string& args, const std::string& tag = "cli") {
+  const auto d = scratch(tag);
+  const std::string cmd = std::string(ASBAL_CLI) + " " + args + " >" + (d / "stdout").string() + " 2>" +
+                          (d / "stderr").string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "stdout"), slurp(d / "stderr")};
+}
+
+}  // namespace asbal::testing
