@@ -5,6 +5,7 @@
 #   deck      (the ASBAL input-deck interpreter and the run outputs)
 #   validation (the dissertation's numerical experiments re-run and reported)
 #   lab       (the virtual laboratory: mix design, specimens; uses dem)
+#   freq      (the specimen's linear response in the frequency domain; uses dem)
 # Each component's tests link only what that component needs.
 function(asbal_component name)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -27,9 +28,10 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/elastic_lanes.cpp ${
 asbal_component(deck asbal_dem asbal_plot nlohmann_json::nlohmann_json)
 asbal_component(validation asbal_deck asbal_rheology asbal_plot)
 asbal_component(lab asbal_dem nlohmann_json::nlohmann_json)
+asbal_component(freq asbal_dem)
 
 add_library(asbal STATIC)
-target_link_libraries(asbal PUBLIC asbal_rheology asbal_plot asbal_dem asbal_deck asbal_validation asbal_lab)
+target_link_libraries(asbal PUBLIC asbal_rheology asbal_plot asbal_dem asbal_deck asbal_validation asbal_lab asbal_freq)
 
 file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(asbal_cli ${_cli})
