@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <Eigen/Sparse>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 #include <fmt/core.h>
 
