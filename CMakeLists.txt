@@ -17,8 +17,22 @@ else()
 endif()
 option(ASBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" ${_asbal_sanitize_default})
 option(ASBAL_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python module (python/): off under the sanitizers, whose runtime a Python process does not load.
+if(ASBAL_SANITIZE)
+  set(_asbal_python_default OFF)
+else()
+  set(_asbal_python_default ON)
+endif()
+option(ASBAL_PYTHON "Build the Python module asbal (pybind11) for Python3_EXECUTABLE" ${_asbal_python_default})
 
 include(cmake/Warnings.cmake)
+include(GNUInstallDirs)
+if(ASBAL_PYTHON)
+  # The module is a shared object: the library goes into it, so it is compiled position-independent
+  # (without semantic interposition, which would keep GCC from inlining the library's own functions).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(asbal_options INTERFACE -fno-semantic-interposition)
+endif()
 
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED)
@@ -36,3 +50,8 @@ add_subdirectory(tests)
 if(ASBAL_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(ASBAL_PYTHON)
+  add_subdirectory(python)
+endif()
+
+install(TARGETS asbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
