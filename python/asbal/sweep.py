@@ -135,10 +135,7 @@ def table(sweep: Sweep):
 def figures(sweep: Sweep, df) -> list:
     """One PNG per collected measurement against the first parameter (one line per combination of the
     others, the mean over seeds; each seed a point). Returns the files written."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend stays as it is (Agg draws the PNGs)
 
     from . import units
 
@@ -152,7 +149,8 @@ def figures(sweep: Sweep, df) -> list:
     ok = df[df["error"].isna()]
     files = []
     for q in sweep.collect:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig = Figure(figsize=(6, 4))
+        ax = fig.subplots()
         groups = ok.groupby(others if len(others) > 1 else others[0], sort=False) if others else [((), ok)]
         for key, g in groups:
             key = key if isinstance(key, tuple) else (key,)
@@ -170,7 +168,6 @@ def figures(sweep: Sweep, df) -> list:
         path = os.path.join(out, f"{q}.png")
         tmp = path + _temp_suffix() + ".png"
         fig.savefig(tmp, dpi=100)
-        plt.close(fig)
         os.replace(tmp, path)
         files.append(path)
     return files
