@@ -38,3 +38,7 @@ foreach(t ${_tests})
   set_tests_properties(python_${_name} PROPERTIES LABELS python TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ASBAL_CLI=$<TARGET_FILE:asbal_cli>;ASBAL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ASBAL_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# `asbal sweep` runs this interpreter on the package beside the program (src/cli/sweep_cmd.cpp).
+target_compile_definitions(asbal_cli PRIVATE ASBAL_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"
+  ASBAL_PYTHON_INSTALL_DIR="${ASBAL_PYTHON_INSTALL_DIR}")

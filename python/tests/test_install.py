@@ -31,3 +31,7 @@ def test_install_into_a_prefix_and_run_both(tmp):
     spec_check = subprocess.run([sys.executable, "-m", "asbal.sweep", "--help"], cwd=work, env=env,
                                 capture_output=True, text=True)
     assert spec_check.returncode == 0 and "--scheduler" in spec_check.stdout
+    # `asbal sweep` finds the installed package itself (no PYTHONPATH)
+    bare = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    via_cli = subprocess.run([cli, "sweep", "--help"], cwd=work, env=bare, capture_output=True, text=True)
+    assert via_cli.returncode == 0 and via_cli.stdout == spec_check.stdout

@@ -1,12 +1,13 @@
 """Sweeps: the results against direct runs of the same decks, the table and figures, bad specs."""
 import json
 import string
+import subprocess
 
 import pytest
 
 import asbal
 from asbal.sweep import SpecError, load_spec, run_sweep
-from conftest import SWEEP_DECK, sweep_cli, write_spec
+from conftest import CLI, SWEEP_DECK, sweep_cli, write_spec
 
 
 def test_sweep_results_are_the_runs_of_its_decks(tmp):
@@ -60,6 +61,8 @@ def test_bad_spec_named_before_any_task(tmp, body, key, what):
     p = sweep_cli(spec, "--workers", "1")
     out, errs = p.communicate(timeout=60)
     assert p.returncode == 2 and errs.strip() == f"asbal sweep: error: {msg}"
+    cli = subprocess.run([CLI, "sweep", spec, "--check"], capture_output=True, text=True, timeout=60)
+    assert cli.returncode == 2 and cli.stderr.strip() == f"asbal sweep: error: {msg}"
 
 
 def test_json_spec_and_missing_placeholder(tmp):

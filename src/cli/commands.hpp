@@ -12,5 +12,6 @@ void add_run_command(CLI::App& app);                     // run DECK
 void add_post_command(CLI::App& app);                    // post NAME.csv
 void add_bench_command(CLI::App& app);                   // bench
 void add_validate_command(CLI::App& app);                // validate
+void add_sweep_command(CLI::App& app);                   // sweep SPEC (the Python module's runner)
 
 }  // namespace asbal::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   asbal::cli::add_post_command(app);
   asbal::cli::add_bench_command(app);
   asbal::cli::add_validate_command(app);
+  asbal::cli::add_sweep_command(app);
 
   try {
     app.parse(argc, argv);
