@@ -13,6 +13,11 @@ void bind_errors(py::module_& m) {
   static py::handle deck_error, numerical_error;
   deck_error = py::exception<deck::DeckError>(m, "DeckError", PyExc_ValueError).release();
   numerical_error = py::exception<dem::NumericalError>(m, "NumericalError", PyExc_RuntimeError).release();
+  deck_error.attr("__doc__") = "A malformed deck (a ValueError): str() lists every error as FILE:LINE: <line>: <what>, "
+                               "as `asbal run` prints them; .errors is the list of (line, message).";
+  numerical_error.attr("__doc__") = "A numerical guard of the engine fired (a RuntimeError): NaN, a particle moving "
+                                    "more than its radius in a step, an overlap too deep. .cycle, .particle and "
+                                    ".contact (0-based, or None) say where.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -175,3 +175,13 @@ def test_serialize_continues_bitwise():
     for x in (e, f, g):
         x.cycle(100)
     assert e.measure() == f.measure() == g.measure()
+
+
+def test_docs_reference_is_the_docstrings():
+    import sys
+
+    from conftest import SOURCE
+
+    r = subprocess.run([sys.executable, SOURCE / "scripts" / "python_api_doc.py", "--check"], capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
