@@ -53,9 +53,12 @@ def run_task(task: Task, results: str) -> dict:
         result["error"] = str(e)
     result["seconds"] = time.perf_counter() - t0
     done = os.path.join(runs, task.id)
-    shutil.rmtree(done, ignore_errors=True)
+    shutil.rmtree(done, ignore_errors=True)  # left by an attempt lost between its two renames
     if os.path.isdir(scratch):
-        os.replace(scratch, done)
+        try:
+            os.replace(scratch, done)
+        except OSError:  # a copy of this task (Dask may run one twice) got there first: the same run
+            shutil.rmtree(scratch, ignore_errors=True)
     tmp = final_path + _temp_suffix()
     with open(tmp, "w", encoding="utf-8") as f:
         json.dump(result, f, indent=1)
@@ -250,6 +253,10 @@ def main(argv=None) -> int:
     except SpecError as e:
         print(f"asbal sweep: error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("\nasbal sweep: interrupted; the finished tasks' results are kept, and running the sweep again "
+              "runs only the others", file=sys.stderr)
+        return 130
     return 1 if df["error"].notna().any() else 0
 
 
