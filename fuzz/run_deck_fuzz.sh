@@ -1,15 +1,46 @@
 #!/usr/bin/env bash
-# Build the deck-parser fuzz target with clang (libFuzzer + ASan + UBSan) and run it for a bounded
-# time, starting from the shipped decks. Usage: fuzz/run_deck_fuzz.sh [seconds]   (default 60)
+# Build the deck fuzz targets with clang (libFuzzer + ASan + UBSan) and run each for a bounded time,
+# starting from the shipped decks:
+#   deck_parser_fuzz  parse_deck on any bytes
+#   deck_run_fuzz     a parsed deck run by the interpreter on a small budget (2000 cycles, 200 particles)
+# Usage: fuzz/run_deck_fuzz.sh [seconds [runs]]   (default 60 s each; runs > 0: stop after that many
+# executions instead, e.g. fuzz/run_deck_fuzz.sh 36000 1000000 for the closing note's 10^6)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+runs=${2:-0}
 out=build/fuzz
-mkdir -p "$out/corpus"
-cp examples/*.dat "$out/corpus/"
-clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I src -isystem /usr/include/eigen3 \
-  fuzz/deck_parser_fuzz.cpp src/deck/lexer.cpp src/deck/commands.cpp src/deck/parser.cpp \
+mkdir -p "$out/corpus_parser" "$out/corpus_run"
+cp examples/*.dat "$out/corpus_parser/"
+cp examples/*.dat "$out/corpus_run/"
+flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I src
+       -isystem /usr/include/eigen3)
+clang++ "${flags[@]}" fuzz/deck_parser_fuzz.cpp src/deck/lexer.cpp src/deck/commands.cpp src/deck/parser.cpp \
   -lfmt -o "$out/deck_parser_fuzz"
-"$out/deck_parser_fuzz" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
-  -artifact_prefix="$out/" "$out/corpus" 2>&1 | tail -n 5
+# The interpreter's fuzz target links the library's sources (not the CMake objects: those are g++'s,
+# without the fuzzer's coverage).
+objs="$out/run_objs"
+mkdir -p "$objs"
+srcs=(src/rheology/*.cpp src/plot/*.cpp src/dem/*.cpp src/deck/*.cpp)
+pids=()
+for s in "${srcs[@]}"; do
+  o="$objs/$(echo "$s" | tr / _).o"
+  if [ ! -f "$o" ] || [ "$s" -nt "$o" ] || [ -n "$(find src -name '*.hpp' -newer "$o" -print -quit)" ]; then
+    clang++ "${flags[@]/-fsanitize=fuzzer,address,undefined/-fsanitize=fuzzer-no-link,address,undefined}" -fopenmp \
+      $(pkg-config --cflags cairo) -c "$s" -o "$o" &
+    pids+=($!)
+    if [ "${#pids[@]}" -ge "$(nproc)" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+  fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+clang++ "${flags[@]}" -fopenmp fuzz/deck_run_fuzz.cpp "$objs"/*.o $(pkg-config --libs cairo) -lfmt -lnlopt \
+  -o "$out/deck_run_fuzz"
+limit=(-max_total_time="$seconds")
+[ "$runs" -gt 0 ] && limit=(-runs="$runs")
+for t in deck_parser_fuzz deck_run_fuzz; do
+  corpus="$out/corpus_${t#deck_}"
+  corpus="${corpus%_fuzz}"
+  echo "== $t =="
+  "$out/$t" "${limit[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$out/$t-" "$corpus" 2>&1 |
+    tail -n 4
+done

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"asbal — discrete-element simulation of hot mix asphalt (after K.G. Chang's ASBAL, 1995)"};
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   asbal::cli::add_post_command(app);
   asbal::cli::add_bench_command(app);
   asbal::cli::add_validate_command(app);
+  asbal::cli::refuse_non_finite(*rheology);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/validators.hpp"
 #include "cli/commands.hpp"
 #include "cli/rheology_binder.hpp"
 #include "rheology/aab1.hpp"
@@ -65,6 +66,17 @@ void run_mastercurve(const MasterOpts& o) {
   const auto law = rh::aab1::shift_law();
   const double log_a = law.log_shift(o.T, o.Tref);
   const double a = std::pow(10.0, log_a);
+  if (!std::isfinite(a) || a == 0)
+    throw std::invalid_argument(fmt::format("-T {:g}: the shift factor relative to {:g} C is out of range", o.T, o.Tref));
+  {
+    std::string where;
+    const auto sweep = load_sweep(o.data, o.data_opt->count() > 0, where);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& i : sweep.isotherms) lo = std::min(lo, i.temperature_C), hi = std::max(hi, i.temperature_C);
+    if (o.T < lo || o.T > hi)
+      fmt::print(stderr, "asbal: warning: -T {:g} C is outside the temperatures of the data ({:g}..{:g} C, {}): the "
+                 "shift law and master curve are extrapolated\n", o.T, lo, hi, where);
+  }
 
   if (!o.fit) {
     json pts = json::array();
@@ -180,22 +192,24 @@ void add_mastercurve(CLI::App& rheology) {
       ->check(CLI::IsMember({"ca", "cam"}))
       ->capture_default_str();
   sub->add_option("--Gg", o->Gg, "glassy shear modulus Gg (Pa); default AAB-1's")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   sub->add_option("--wc", o->wc, "crossover frequency wc (rad/s) at the reference temperature; default AAB-1's")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   sub->add_option("--R", o->R, "rheological index R = log(Gg/|G*(wc)|); default AAB-1's")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
-  o->v_opt = sub->add_option("--v", o->v, "CAM only: exponent v (default log 2 / R)")->check(CLI::PositiveNumber);
-  o->w_opt = sub->add_option("--w", o->w, "CAM only: exponent w (default 1, which is CA)")->check(CLI::PositiveNumber);
-  sub->add_option("-T,--temperature", o->T, "temperature (C) at which to evaluate")->capture_default_str();
+  o->v_opt = sub->add_option("--v", o->v, "CAM only: exponent v (default log 2 / R)")->check(positive_number());
+  o->w_opt = sub->add_option("--w", o->w, "CAM only: exponent w (default 1, which is CA)")->check(positive_number());
+  sub->add_option("-T,--temperature", o->T, "temperature (C) at which to evaluate")
+      ->check(temperature_C())
+      ->capture_default_str();
   sub->add_option("--reference", o->Tref,
                   "reference temperature (C) of the curve: wc holds there; --fit shifts every isotherm to it")
       ->capture_default_str();
   o->f_opt = sub->add_option("-f,--frequency", o->freqs, "frequencies (Hz) to evaluate at")
-                 ->check(CLI::PositiveNumber)
+                 ->check(positive_number())
                  ->capture_default_str();
   sub->add_flag("--fit", o->fit, "fit the model to --data and print it beside the given (default: AAB-1 printed) one");
   sub->add_flag("--free-shifts", o->free_shifts,
@@ -222,6 +236,11 @@ struct ShiftOpts {
 void run_shift(const ShiftOpts& o) {
   json rows = json::array();
   for (const double T : o.T)
+    if (!std::isfinite(o.law.log_shift(T, o.Tref)))
+      throw std::invalid_argument(fmt::format("the shift at T = {:g} C relative to {:g} C is not finite (the WLF pole "
+                                              "C2 + T - Td = 0, or an overflow): expected --C2 > Td - T",
+                                              T, o.Tref));
+  for (const double T : o.T)
     rows.push_back({{"temperature_C", T}, {"law", std::string(o.law.law_at(T))},
                     {"log_shift_from_Td", o.law.log_shift_from_Td(T)}, {"log_shift", o.law.log_shift(T, o.Tref)}});
   if (o.json) {
@@ -247,16 +266,16 @@ void add_shift(CLI::App& rheology) {
   auto* sub = rheology.add_subcommand(
       "shift", "Time-temperature shift factors log a(T) (WLF above the defining temperature Td, Arrhenius below), "
                "relative to Td and to a reference temperature; defaults are AAB-1's (Table 4.1)");
-  sub->add_option("-T,--temperature", o->T, "temperatures (C)")->capture_default_str();
-  sub->add_option("--reference", o->Tref, "reference temperature (C)")->capture_default_str();
-  sub->add_option("--Td", o->law.Td_C, "defining temperature Td (C)")->capture_default_str();
+  sub->add_option("-T,--temperature", o->T, "temperatures (C)")->check(temperature_C())->capture_default_str();
+  sub->add_option("--reference", o->Tref, "reference temperature (C)")->check(temperature_C())->capture_default_str();
+  sub->add_option("--Td", o->law.Td_C, "defining temperature Td (C)")->check(temperature_C())->capture_default_str();
   sub->add_option("--C1", o->law.C1, "WLF constant C1")->capture_default_str();
-  sub->add_option("--C2", o->law.C2, "WLF constant C2 (C)")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--C2", o->law.C2, "WLF constant C2 (C)")->check(positive_number())->capture_default_str();
   sub->add_option("--Ea", o->law.Ea_J_per_mol, "Arrhenius activation energy below Td (J/mol)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   sub->add_option("--Rgas", o->law.R_J_per_molK, "gas constant (J/(mol K))")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   sub->add_flag("--json", o->json, "print a JSON object instead of the table");
   sub->footer("WLF: log a = -C1 (T - Td)/(C2 + T - Td); Arrhenius: log a = Ea/(ln10 R) (1/T - 1/Td), T in K.\n"
@@ -395,7 +414,9 @@ void run_burgers(const FitOpts& o) {
 
 void add_fit_options(CLI::App* sub, FitOpts& o) {
   add_data_option(sub, o.data, o.data_opt);
-  o.T_opt = sub->add_option("-T,--temperature", o.T, "temperature (C) of the isotherm to fit")->capture_default_str();
+  o.T_opt = sub->add_option("-T,--temperature", o.T, "temperature (C) of the isotherm to fit")
+                ->check(temperature_C())
+                ->capture_default_str();
   o.method_opt =
       sub->add_option("--method", o.method, kMethodHelp)->check(CLI::IsMember({"exact2", "lsq"}))->capture_default_str();
   sub->add_option("--convention", o.convention, kConventionHelp)
@@ -431,7 +452,7 @@ void add_burgers(CLI::App& rheology) {
   o->two_opt = sub->add_option("--two-maxwell", o->two_maxwell,
                                "convert these two-Maxwell constants instead of fitting: Ei Vi Eii Vii (Pa, Pa s)")
                    ->expected(4)
-                   ->check(CLI::PositiveNumber);
+                   ->check(positive_number());
   sub->footer("The 2PM and its Burgers element have the same complex modulus at every frequency. JSON keys E1, "
               "eta1, E2, eta2 (Pa, Pa s).\nWith --convention strength (default) they reproduce the measured moduli; "
               "--convention pace reproduces the dissertation's Table 4.2 (twice those values).");

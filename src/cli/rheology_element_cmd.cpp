@@ -13,6 +13,7 @@
 #include <fmt/os.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/validators.hpp"
 #include "cli/commands.hpp"
 #include "plot/figure.hpp"
 #include "rheology/element_sets.hpp"
@@ -247,7 +248,7 @@ void add_rheology_element_commands(CLI::App& rheology) {
                     "stage per line")
         ->check(CLI::ExistingFile);
     cmd->add_option("--dt", o->dt, "Sample interval, s (stage boundaries are always sampled)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()->check(positive_number());
     cmd->add_option("--sigma0", o->sigma0, "Initial stress, Pa, with the dashpots at rest")->capture_default_str();
     cmd->add_option("--method", o->method,
                     "closed: the closed form of each stage; stepping: the stateful element advanced exactly per "

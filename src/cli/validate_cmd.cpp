@@ -1,6 +1,9 @@
 // asbal validate: re-run the dissertation's numerical experiments from validation/*.dat and write
 // docs/validation.md with its figures (src/validation/).
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -35,6 +38,7 @@ void add_validate_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     validation::ValidateOptions o = a->o;
     if (o.quick && out->count() == 0) o.out_dir = "out/validate-quick";
+    o.progress = isatty(fileno(stderr)) != 0;
     const validation::Validation val = validation::run_validation(o);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const validation::ReportFiles f = validation::write_report(val, secs);

@@ -9,6 +9,7 @@ namespace {
 constexpr Keyword kAll[] = {{"ALL", "A"}};
 constexpr Keyword kLogStart[] = {{"LOG", "LOG"}};
 constexpr Keyword kSeed[] = {{"SEED", "S"}};
+constexpr Keyword kStrain[] = {{"STRAIN", "ST"}};
 constexpr Keyword kOnOff[] = {{"ON", "ON"}, {"OFF", "OF"}};
 constexpr Keyword kPrint[] = {{"BALLS", "B"},   {"CHIST", "CH"}, {"CONTACTS", "CO"},
                               {"ENTRIES", "E"}, {"GRID", "G"},   {"INFO", "I"},
@@ -73,7 +74,7 @@ std::vector<CommandSpec> build_table() {
       {C::Fix, "FIX", "FI",
        {all({fl("ix"), fl("iy"), fl("iz"), fl("irx"), fl("iry"), fl("irz"), {"iadd", K::AddressOrAll, kAll}})},
        "ix iy iz irx iry irz iadd|ALL"},
-      {C::Zero, "ZERO", "Z", {all({})}, ""},
+      {C::Zero, "ZERO", "Z", {upto(0, {kw("STRAIN", kStrain)})}, "[STRAIN]"},
       {C::Print, "PRINT", "PR", {all({{"item", K::KeywordList, kPrint}})},
        "BALLS|CHIST|CONTACTS [ALL|GAP]|ENTRIES|GRID|INFO|MAP|PARTITIONS|STRESS ..."},
       {C::Window, "WINDOW", "WI", {all({r("x1"), r("x2"), r("y1"), r("y2"), r("z1"), r("z2")})}, "x1 x2 y1 y2 z1 z2"},

@@ -107,7 +107,10 @@ class DeckError : public std::runtime_error {
   std::vector<Diagnostic> errors_;
 };
 
-// Parse a whole deck; throws DeckError listing every error found.
+// A piece of deck text fit for a message: control bytes as \xNN, at most `max` bytes shown.
+std::string excerpt(std::string_view s, std::size_t max = 80);
+
+// Parse a whole deck; throws DeckError listing every error found (what() lists the first 20).
 Deck parse_deck(std::string_view source, std::string_view file_name);
 Deck parse_deck_file(const std::string& path);
 

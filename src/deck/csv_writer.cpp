@@ -1,10 +1,9 @@
 #include "deck/csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
+#include <filesystem>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace asbal::deck {
 namespace {
@@ -50,6 +49,8 @@ constexpr CsvColumn kColumns[] = {
     {"max_rot", "deg", "largest particle rotation since PLOT SAVE"},
     {"max_overlap", "-", "largest overlap / smaller radius"},
     {"deck_line", "-", "deck line of the command that wrote the row (0: end of run or SERIES)"},
+    {"qs", "Pa", "signed deviatoric stress s33-(s11+s22)/2 (negative in axial compression)"},
+    {"zero_cycle", "-", "cycle of the last ZERO STRAIN, from which the strains count (0: START)"},
 };
 
 }  // namespace
@@ -65,31 +66,37 @@ std::string csv_header() {
   return s;
 }
 
-std::string csv_row(const dem::Measurement& m, int deck_line) {
+std::string csv_row(const dem::Measurement& m, int deck_line, long zero_cycle) {
   return fmt::format(
       "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},"
-      "{},{},{},{},{},{},{},{},{},{},{},{}",
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
       m.cycle, m.time, m.lx, m.ly, m.lz, m.e11, m.e22, m.e33, m.ev, m.ed, m.s11, m.s22, m.s33, m.s12,
       m.s23, m.s31, m.s0, m.q, m.sp1, m.sp2, m.sp3, m.vma, m.coord, m.n_type1, m.n_type2,
       m.sliding_fraction, m.kinetic_energy, m.dt, m.n_contacts, m.n_force, m.n_sliding, m.s1ms2,
       m.ed11, m.ed22, m.ed33, m.ed12, m.max_rel_disp, m.max_rotation_deg, m.max_overlap_ratio,
-      deck_line);
+      deck_line, m.q_signed, zero_cycle);
 }
 
-CsvWriter::CsvWriter(const std::string& path) : path_(path) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-  std::fputs((csv_header() + "\n").c_str(), f_);
-  std::fflush(f_);
+std::string csv_schema_json(const std::string& csv_file_name) {
+  nlohmann::json fields = nlohmann::json::array();
+  for (const auto& c : kColumns)
+    fields.push_back({{"name", c.name}, {"type", "number"}, {"unit", c.unit}, {"description", c.meaning}});
+  nlohmann::json j = {{"path", csv_file_name},
+                      {"profile", "tabular-data-resource"},
+                      {"format", "csv"},
+                      {"units_note", "lengths, stresses and masses are in the deck's units; the units given are those "
+                                     "of the dissertation's decks (mm, Pa, s)"},
+                      {"schema", {{"fields", fields}}}};
+  return j.dump(1) + "\n";
 }
 
-CsvWriter::~CsvWriter() {
-  if (f_) std::fclose(f_);
+CsvWriter::CsvWriter(const std::string& path) : file_(path) {
+  file_.append(csv_header() + "\n");
+  write_file_atomic(schema_path(), csv_schema_json(std::filesystem::path(path).filename().string()));
 }
 
-void CsvWriter::row(const dem::Measurement& m, int deck_line) {
-  std::fputs((csv_row(m, deck_line) + "\n").c_str(), f_);
-  if (std::fflush(f_) != 0) throw std::runtime_error(fmt::format("{}: write failed", path_));
+void CsvWriter::row(const dem::Measurement& m, int deck_line, long zero_cycle) {
+  file_.append(csv_row(m, deck_line, zero_cycle) + "\n");
   ++rows_;
 }
 

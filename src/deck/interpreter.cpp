@@ -31,6 +31,8 @@ struct Interpreter::Session {
   int nbox = 1;
   long series_every = 0, paraview_every = 0;
   long deck_cycles = 0, cycles_done = 0;  // for the progress line
+  long zero_cycle = 0;                    // the cycle of the last ZERO STRAIN
+  int stop_signal = 0;                    // the stop flag's value, once seen
   Clock::time_point started = Clock::now();
   std::unique_ptr<CsvWriter> csv;
   std::unique_ptr<TextFile> out, log;
@@ -48,6 +50,9 @@ struct Interpreter::Session {
   }
   std::string path(const std::string& ext) const { return opt.out_dir + "/" + opt.name + ext; }
   std::string resolve(const std::string& file) const {
+    if (opt.plain_file_names && (file.find('/') != std::string::npos || file == ".." || file == "."))
+      throw std::invalid_argument(fmt::format("'{}': expected a plain file name (this run keeps its files in {})",
+                                              excerpt(file), opt.out_dir));
     fs::path p(file);
     return p.is_absolute() ? file : (fs::path(opt.out_dir) / p).string();
   }
@@ -58,12 +63,14 @@ struct Interpreter::Session {
   }
   void echo(const Command& c) {
     if (!log_on) return;
-    std::string e = fmt::format("{:>5}: {}", c.line, c.source);
+    std::string e = fmt::format("{:>5}: {}", c.line, excerpt(c.source, 200));
     out->line(e);
     log->line(e);
   }
-  void csv_row(int line) {
-    csv->row(eng().measure(), line);
+  void csv_row(int line) { csv->row(eng().measure(), line, zero_cycle); }
+  bool stop_raised() {
+    if (!stop_signal && opt.stop) stop_signal = opt.stop->load();
+    return stop_signal != 0;
   }
   void snapshot() {
     if (!vtk) {
@@ -83,6 +90,8 @@ struct Interpreter::Session {
     nlohmann::json w = nlohmann::json::array();
     for (double v : window.box) w.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
     j["window"] = w;
+    j["zero_cycle"] = zero_cycle;
+    j["deck"] = fs::path(deck.file).filename().string();
     return j.dump();
   }
   void load_settings(const std::string& text) {
@@ -92,6 +101,7 @@ struct Interpreter::Session {
     nbox = j.value("nbox", 1);
     series_every = j.value("series", 0L);
     paraview_every = j.value("paraview", 0L);
+    zero_cycle = j.value("zero_cycle", 0L);
     const auto& w = j.at("window");
     for (std::size_t k = 0; k < 6; ++k)
       window.box[k] = w.at(k).is_null() ? (k % 2 ? 1 : -1) * std::numeric_limits<double>::infinity()
@@ -113,8 +123,12 @@ std::array<bool, 6> flags6(const Command& c) {
 dem::Burgers burgers(const Command& c) { return {c.real(3), c.real(4), c.real(5), c.real(6)}; }
 
 void do_start(S& s, const Command& c) {
-  s.engine.emplace(c.real(0), c.real(1), c.real(2), static_cast<int>(c.integer(3)), static_cast<int>(c.integer(4)),
-                   kDefaultSeed);
+  if (s.opt.max_particles > 0 && c.integer(4) > s.opt.max_particles)
+    throw std::invalid_argument(fmt::format("nball = {} exceeds this run's budget of {} particles", c.integer(4),
+                                            s.opt.max_particles));
+  s.engine.emplace(c.real(0), c.real(1), c.real(2), c.integer(3), c.integer(4), kDefaultSeed);
+  s.engine->set_stop_flag(s.opt.stop);
+  s.zero_cycle = 0;
   if (s.opt.threads > 0) s.engine->set_threads(s.opt.threads);
   s.nbox = static_cast<int>(c.integer(3));
   s.title = c.title;
@@ -128,7 +142,7 @@ void do_radius(S& s, const Command& c) { s.eng().set_radius(static_cast<int>(c.i
 void do_density(S& s, const Command& c) { s.eng().set_density(static_cast<int>(c.integer(1)), c.real(0)); }
 void do_generate(S& s, const Command& c) {
   if (c.has_word("SEED")) s.eng().discard_random(c.integer(0));
-  else s.eng().generate(static_cast<int>(c.integer(0)), static_cast<int>(c.integer(1)), static_cast<int>(c.integer(2)));
+  else s.eng().generate(c.integer(0), static_cast<int>(c.integer(1)), static_cast<int>(c.integer(2)));
 }
 void do_create(S& s, const Command& c) {
   s.eng().create({c.real(0), c.real(1), c.real(2)}, static_cast<int>(c.integer(3)), static_cast<int>(c.integer(4)));
@@ -145,7 +159,7 @@ void do_friction(S& s, const Command& c) {
 void do_cohesion(S& s, const Command& c) {
   int i = static_cast<int>(c.integer(1)), j = static_cast<int>(c.integer(2));
   // dmin omitted (as Example 2's first COHESION): Lmin keeps its value
-  double lmin = c.num.size() > 4 ? c.real(4) : s.eng().capture().set.pairs[i - 1][j - 1].lmin;
+  double lmin = c.num.size() > 4 ? c.real(4) : s.eng().surface_pair(i, j).lmin;
   s.eng().set_cohesion(i, j, c.real(0), c.real(3), lmin);
 }
 void do_hertz(S& s, const Command& c) { s.eng().set_hertz(static_cast<int>(c.integer(2)), c.real(0), c.real(1)); }
@@ -158,7 +172,9 @@ void do_grid(S& s, const Command& c) {
   s.eng().set_grid(c.real(0), c.real(1), c.real(2), c.real(3), c.real(4), c.real(5));
 }
 void do_gain(S& s, const Command& c) { s.eng().set_gain(c.real(0), c.real(1)); }
-void do_mode(S& s, const Command& c) { s.eng().set_servo_mode(static_cast<int>(c.integer(0))); }
+void do_mode(S& s, const Command& c) {
+  s.eng().set_servo_mode(c.integer(0) == 1 ? dem::ServoMode::Direct : dem::ServoMode::Incremental);
+}
 void do_fix(S& s, const Command& c) {
   if (c.has_word("ALL")) {
     s.eng().fix_all(flags6(c));
@@ -169,7 +185,16 @@ void do_fix(S& s, const Command& c) {
     throw std::runtime_error(fmt::format("particle address {} does not exist ({} particles)", addr, s.eng().particle_count()));
   s.eng().fix(static_cast<int>(addr - 1), flags6(c));
 }
-void do_zero(S& s, const Command&) { s.eng().zero_velocities(); }
+void do_zero(S& s, const Command& c) {
+  if (!c.has_word("STRAIN")) {
+    s.eng().zero_velocities();
+    return;
+  }
+  s.eng().zero_strains();  // the test starts here: a row with the strains at zero marks it
+  s.zero_cycle = s.eng().cycle_count();
+  s.csv_row(c.line);
+  s.log->line(fmt::format("{:>5}: strains zeroed at cycle {}", c.line, s.zero_cycle));
+}
 void do_twod(S& s, const Command&) { s.eng().set_2d(true); }
 
 // The progress line covers the whole deck: rate and time left from the deck's cycles so far.
@@ -211,9 +236,14 @@ void do_cycle(S& s, const Command& c) {
     long chunk = left;
     for (long every : {s.series_every, s.paraview_every})
       if (every > 0) chunk = std::min(chunk, every - e.cycle_count() % every);
-    e.cycle(chunk, t, progress, progress ? 10 : 0);
-    left -= chunk;
-    s.cycles_done += chunk;
+    const long done = e.cycle(chunk, t, progress, progress ? 10 : 0);
+    left -= done;
+    s.cycles_done += done;
+    if (done < chunk || s.stop_raised()) {
+      s.stop_raised();
+      n -= left;
+      break;
+    }
     long now = e.cycle_count();
     if (s.series_every > 0 && now % s.series_every == 0) s.csv_row(0);
     if (s.paraview_every > 0 && now % s.paraview_every == 0) s.snapshot();
@@ -268,15 +298,27 @@ void do_save(S& s, const Command& c) {
 void do_restart(S& s, const Command& c) {
   std::string name = c.words.empty() ? "save.sav" : c.words[0];
   std::string file = s.resolve(name);
-  if (!fs::exists(file)) {
+  if (!fs::exists(file) && !s.opt.plain_file_names) {
     fs::path beside = fs::path(s.deck.file).parent_path() / name;
     if (fs::exists(beside)) file = beside.string();
   }
   SavedState st = read_state_file(file);
   s.engine.emplace(1.0, 1.0, 1.0, 1, 1, kDefaultSeed);
   s.engine->deserialize(st.engine);
+  s.engine->set_stop_flag(s.opt.stop);
+  if (s.opt.max_particles > 0 && s.engine->capacity() > s.opt.max_particles)
+    throw std::invalid_argument(fmt::format("{}: nball = {} exceeds this run's budget of {} particles", file,
+                                            s.engine->capacity(), s.opt.max_particles));
   if (s.opt.threads > 0) s.engine->set_threads(s.opt.threads);
   s.load_settings(st.settings);
+  const std::string writer = nlohmann::json::parse(st.settings).value("deck", "");
+  const std::string here = fs::path(s.deck.file).filename().string();
+  if (!writer.empty() && writer != here) {  // a test deck continuing a compaction deck is normal: say it only
+    std::string w = fmt::format("{}:{}: {} was saved by the deck {} (title '{}'), not by {}", s.deck.file, c.line,
+                                file, writer, s.title, here);
+    s.log->line("note: " + w);
+    if (!s.opt.quiet) std::fprintf(stderr, "asbal: note: %s\n", w.c_str());
+  }
   s.out->line(fmt::format(" {}\n RESTART from {} at cycle {}", s.title, file, s.engine->cycle_count()));
   s.log->line(fmt::format("{:>5}: restarted from {} at cycle {}", c.line, file, s.engine->cycle_count()));
   s.echo(c);
@@ -308,11 +350,7 @@ void do_constants(S& s, const Command& c) {
   s.eng().set_constants_mode(c.words[0] == "FILM" ? dem::ConstantsMode::FromBinderFilm : dem::ConstantsMode::AsGiven);
 }
 void do_tension(S& s, const Command& c) { s.eng().set_binder_tension(c.words[0] == "ON"); }
-void do_seed(S& s, const Command& c) {
-  dem::EngineState st = s.eng().capture();
-  st.rng.seed(static_cast<std::uint64_t>(c.integer(0)));
-  s.eng().restore(st);
-}
+void do_seed(S& s, const Command& c) { s.eng().set_seed(static_cast<std::uint64_t>(c.integer(0))); }
 void do_paraview(S& s, const Command& c) {
   s.paraview_every = c.integer(0);
   if (s.paraview_every > 0) s.snapshot();
@@ -359,6 +397,41 @@ Interpreter::~Interpreter() = default;
 
 const dem::Engine* Interpreter::engine() const { return s_->engine ? &*s_->engine : nullptr; }
 
+namespace {
+
+// The outputs the deck asks for, counted before anything runs: SERIES rows and PARAVIEW snapshots.
+void check_planned_outputs(const Deck& deck, const RunOptions& opt, long& deck_cycles) {
+  long series = 0, paraview = 0;
+  double rows = 0, snapshots = 0;
+  deck_cycles = 0;
+  for (const Command& c : deck.commands) {
+    if (c.id == CommandId::Series) series = c.integer(0);
+    if (c.id == CommandId::Paraview) paraview = c.integer(0), snapshots += 1;
+    if (c.id == CommandId::New) series = paraview = 0;
+    if (c.id == CommandId::Probe) deck_cycles += 500;  // dem::Engine::probe's cycles
+    if (c.id != CommandId::Cycle && c.id != CommandId::Probe) continue;
+    const long n = c.id == CommandId::Cycle ? c.integer(0) : 0;
+    deck_cycles += n;
+    if (series > 0) rows += static_cast<double>(n) / static_cast<double>(series) + 1;
+    if (paraview > 0) snapshots += static_cast<double>(n) / static_cast<double>(paraview) + 1;
+    auto at = [&](const char* what, double planned, long max) {
+      if (planned > static_cast<double>(max))
+        throw std::runtime_error(fmt::format("{}:{}: {}: the deck asks for about {:.3g} {} by here (expected at most {}; "
+                                             "a longer SERIES or PARAVIEW interval)",
+                                             deck.file, c.line, c.source, planned, what, max));
+    };
+    at("CSV rows", rows, kMaxCsvRows);
+    at("ParaView snapshots", snapshots, kMaxSnapshots);
+    if (opt.max_cycles > 0 && deck_cycles > opt.max_cycles)
+      throw std::runtime_error(fmt::format("{}:{}: {}: the deck's cycles exceed this run's budget of {}", deck.file,
+                                           c.line, c.source, opt.max_cycles));
+  }
+}
+
+const char* signal_name(int sig) { return sig == 2 ? "SIGINT" : sig == 15 ? "SIGTERM" : "a signal"; }
+
+}  // namespace
+
 RunSummary Interpreter::run() {
   S& s = *s_;
   auto end_progress = [&s] {
@@ -366,41 +439,46 @@ RunSummary Interpreter::run() {
     s.progress_shown = false;
   };
   s.started = Clock::now();
+  check_planned_outputs(s.deck, s.opt, s.deck_cycles);
   s.out = std::make_unique<TextFile>(s.path(".out"));
   s.log = std::make_unique<TextFile>(s.path(".log"));
   s.csv = std::make_unique<CsvWriter>(s.path(".csv"));
   s.add_file(s.csv->path());
+  s.add_file(s.csv->schema_path());
   s.add_file(s.out->path());
   s.add_file(s.log->path());
   s.log->line(fmt::format("asbal run {}", s.deck.file));
   for (const auto& w : s.deck.warnings) s.log->line("warning: " + w.message);
-  for (const auto& c : s.deck.commands)
-    if (c.id == CommandId::Cycle) s.deck_cycles += c.integer(0);
 
+  auto fail = [&](const Command& c, std::string what) {
+    std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, excerpt(c.source, 200), what);
+    try {
+      s.log->line("error: " + msg);
+    } catch (const std::exception& e) {  // the log cannot take it (disk full): the message goes on
+      msg += fmt::format(" (not logged: {})", e.what());
+    }
+    end_progress();
+    throw std::runtime_error(msg);
+  };
   for (const Command& c : s.deck.commands) {
+    if (s.stop_raised()) break;
     try {
       if (c.id != CommandId::Start && c.id != CommandId::Restart && c.id != CommandId::Log) s.echo(c);
       kHandlers[static_cast<std::size_t>(c.id)].run(s, c);
     } catch (const dem::NumericalError& e) {
       std::string what = e.what();
       if (what.find("cycle") == std::string::npos) what += fmt::format(" (cycle {})", e.cycle());
-      std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, c.source, what);
-      s.log->line("error: " + msg);
-      end_progress();
-      throw std::runtime_error(msg);
+      fail(c, what);
     } catch (const std::exception& e) {
-      std::string msg = fmt::format("{}:{}: {}: {}", s.deck.file, c.line, c.source, e.what());
-      s.log->line("error: " + msg);
-      end_progress();
-      throw std::runtime_error(msg);
+      fail(c, e.what());
     }
-    if (s.stopped) break;
+    if (s.stopped || s.stop_signal) break;
   }
   end_progress();
   RunSummary r;
   if (s.engine) {
     s.csv_row(0);
-    if (s.paraview_every > 0) s.snapshot();
+    if (s.paraview_every > 0 && !s.stop_signal) s.snapshot();
     r.final = s.engine->measure();
     r.have_engine = true;
   }
@@ -409,7 +487,12 @@ RunSummary Interpreter::run() {
   r.plot_pages = s.plots ? s.plots->pages() : 0;
   r.vtk_snapshots = s.vtk ? s.vtk->snapshots() : 0;
   r.files = s.files;
-  s.log->line(fmt::format("end of run: {} cycles in {:.3f} s", r.final.cycle, r.seconds));
+  r.stop_signal = s.stop_signal;
+  if (s.stop_signal)
+    s.log->line(fmt::format("stopped by {} at cycle {} after {:.3f} s: the final row is written", signal_name(s.stop_signal),
+                            r.final.cycle, r.seconds));
+  else
+    s.log->line(fmt::format("end of run: {} cycles in {:.3f} s", r.final.cycle, r.seconds));
   return r;
 }
 

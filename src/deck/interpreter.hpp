@@ -2,6 +2,7 @@
 // the run outputs (NAME.csv, NAME.out, NAME.log, NAME.ps and pages, ParaView files, SAVE files).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,7 +24,20 @@ struct RunOptions {
   bool quiet = false;         // only warnings and errors on the console
   bool progress = false;      // a progress line during CYCLE (a terminal)
   int threads = 0;            // engine threads; 0 = the engine's default
+  // Raised (to the signal's number) by a SIGINT/SIGTERM handler: the run ends after the cycle in
+  // progress, writes the final CSV row and a log line, and run() returns with stop_signal set.
+  const std::atomic<int>* stop = nullptr;
+  // Budgets for a run of untrusted decks (the fuzz target): the deck's cycles and particles at most.
+  long max_cycles = 0;        // 0: no limit but the parser's (10^9 a CYCLE)
+  long max_particles = 0;     // 0: dem::kMaxParticles
+  bool plain_file_names = false;  // SAVE/RESTART take plain names in out_dir only (no '/')
 };
+
+// What a run's outputs may grow to, checked before the first command runs (the deck's SERIES and
+// PARAVIEW intervals against its CYCLEs): NAME.csv about 0.5 kB a row, a ParaView snapshot about
+// 50 bytes a particle.
+inline constexpr long kMaxCsvRows = 10'000'000;
+inline constexpr long kMaxSnapshots = 100'000;
 
 struct RunSummary {
   dem::Measurement final;
@@ -32,6 +46,7 @@ struct RunSummary {
   int plot_pages = 0;
   int vtk_snapshots = 0;
   double seconds = 0;
+  int stop_signal = 0;        // the signal that ended the run early (0: it ran to its end)
   std::vector<std::string> files;  // outputs written
 };
 

@@ -2,25 +2,22 @@
 // stays when a later error stops the run.
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <string_view>
+
+#include "deck/file_util.hpp"
 
 namespace asbal::deck {
 
 class TextFile {
  public:
-  explicit TextFile(std::string path);
-  ~TextFile();
-  TextFile(const TextFile&) = delete;
-  TextFile& operator=(const TextFile&) = delete;
-  void write(std::string_view text);
+  explicit TextFile(std::string path) : file_(std::move(path)) {}
+  void write(std::string_view text) { file_.append(text); }  // whole, or not at all
   void line(std::string_view text) { write(std::string(text) + "\n"); }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  std::string path_;
-  std::FILE* f_ = nullptr;
+  AppendFile file_;
 };
 
 }  // namespace asbal::deck

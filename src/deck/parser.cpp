@@ -5,9 +5,14 @@
 #include <fmt/format.h>
 
 #include "deck/commands.hpp"
+#include "dem/engine.hpp"
 
 namespace asbal::deck {
 namespace {
+
+constexpr std::size_t kMaxErrors = 20;       // listed; the rest are counted
+constexpr long kMaxCycles = 1'000'000'000;   // CYCLE n: at 10^4 cycles/s, a day
+constexpr long kMaxDiscard = 100'000'000;    // GEN SEED n, about a second of the generator
 
 constexpr Keyword kServoKeys[] = {{"S0", "S0"},   {"S1MS2", "S1MS2"}, {"S11", "S11"},
                                   {"S22", "S22"}, {"S33", "S33"},     {"RING", "RING"}};
@@ -39,7 +44,7 @@ struct FormResult {
 // What a deck position requires of one word; empty when it fits.
 std::string take_number(const ArgSpec& a, const std::string& w, long nball, Command& c) {
   auto bad = [&](std::string_view what) {
-    return fmt::format("argument '{}': expected {}, got '{}'", a.name, what, w);
+    return fmt::format("argument '{}': expected {}, got '{}'", a.name, what, excerpt(w));
   };
   if (a.kind == ArgKind::Real) {
     auto v = parse_real(w);
@@ -96,13 +101,13 @@ std::string take_servo(const std::vector<std::string>& w, std::size_t& pos, Comm
     auto m = match_keyword(k, kServoKeys);
     if (m.index < 0 || k != kServoKeys[m.index].name) {
       std::string hint = (k == "SO") ? " (S0 is S-zero)" : "";
-      return fmt::format("unknown servo quantity '{}'{}: expected one of {} as KEY=value", key, hint,
+      return fmt::format("unknown servo quantity '{}'{}: expected one of {} as KEY=value", excerpt(key), hint,
                          "S0, S1MS2, S11, S22, S33");
     }
     if (k == "RING")
       return "RING (ring-shear principal-axis servo) is not supported by this engine";
     auto v = parse_real(value);
-    if (!v) return fmt::format("servo target '{}': expected a number, got '{}'", key, value);
+    if (!v) return fmt::format("servo target '{}': expected a number, got '{}'", k, excerpt(value));
     for (const auto& t : c.servo)
       if (t.key == k) return fmt::format("servo target '{}' given twice", k);
     c.servo.push_back({k, *v});
@@ -136,7 +141,7 @@ FormResult try_form(const CommandSpec& spec, const Form& form, const std::vector
         } else if (a.kind == ArgKind::AddressOrAll) {
           err = take_number(a, w[pos], nball, r.cmd);
         } else {
-          err = fmt::format("argument '{}': expected {}, got '{}'", a.name, names_of(a.keywords), w[pos]);
+          err = fmt::format("argument '{}': expected {}, got '{}'", a.name, names_of(a.keywords), excerpt(w[pos]));
         }
         ++pos;
         break;
@@ -148,8 +153,8 @@ FormResult try_form(const CommandSpec& spec, const Form& form, const std::vector
         for (; pos < w.size() && err.empty(); ++pos) {
           auto m = match_keyword(w[pos], a.keywords);
           if (m.index < 0) {
-            err = m.ambiguous() ? fmt::format("'{}' is ambiguous", w[pos])
-                                : fmt::format("expected one of {}, got '{}'", names_of(a.keywords), w[pos]);
+            err = m.ambiguous() ? fmt::format("'{}' is ambiguous", excerpt(w[pos]))
+                                : fmt::format("expected one of {}, got '{}'", names_of(a.keywords), excerpt(w[pos]));
             break;
           }
           r.cmd.words.emplace_back(a.keywords[m.index].name);
@@ -175,11 +180,11 @@ FormResult try_form(const CommandSpec& spec, const Form& form, const std::vector
       extra += w[i];
     }
     if (!spec.warn_extra) {
-      r.error = fmt::format("unexpected extra argument(s) '{}'", extra);
+      r.error = fmt::format("unexpected extra argument(s) '{}'", excerpt(extra));
       r.consumed = form.args.size();
       return r;
     }
-    r.warning = fmt::format("extra argument(s) '{}' ignored", extra);
+    r.warning = fmt::format("extra argument(s) '{}' ignored", excerpt(extra));
   }
   r.ok = true;
   return r;
@@ -190,8 +195,27 @@ std::string usage_of(const CommandSpec& s) {
                          : fmt::format("expected: {} {}", s.name, s.usage);
 }
 
+std::string check_range(long v, long max, std::string_view what) {
+  if (v <= max) return {};
+  return fmt::format("{} = {} is out of range (expected at most {})", what, v, max);
+}
+
 // Checks that need the whole command.
 std::string check_command(const Command& c) {
+  switch (c.id) {
+    case CommandId::Start:
+      if (auto e = check_range(c.integer(4), dem::kMaxParticles, "nball (particles, about 1.1 kB of memory each)");
+          !e.empty())
+        return e;
+      return check_range(c.integer(3), dem::kMaxParticles, "nbox");
+    case CommandId::Generate:
+      return c.has_word("SEED") ? check_range(c.integer(0), kMaxDiscard, "n (random numbers discarded)")
+                                : check_range(c.integer(0), dem::kMaxParticles, "n (particles)");
+    case CommandId::Cycle:
+      return check_range(c.integer(0), kMaxCycles, "n (cycles of one CYCLE command)");
+    default:
+      break;
+  }
   if (c.id == CommandId::Print) {
     for (std::size_t i = 0; i < c.words.size(); ++i)
       if ((c.words[i] == "ALL" || c.words[i] == "GAP") && (i == 0 || c.words[i - 1] != "CONTACTS"))
@@ -200,15 +224,50 @@ std::string check_command(const Command& c) {
   return {};
 }
 
+// A byte that may not appear in a deck (NUL or another control character but tab, CR, VT, FF, SUB),
+// or invalid UTF-8: its offset, or npos.
+std::size_t bad_byte(std::string_view s, bool& control) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      if (c < 0x20 && c != '\t' && c != '\r' && c != '\f' && c != '\v' && c != 0x1A) return control = true, i;
+      ++i;
+      continue;
+    }
+    const int len = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c < 0xE0 ? 2 : 0;
+    if (len == 0 || i + len > s.size()) return control = false, i;
+    for (int k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return control = false, i;
+    const unsigned c1 = static_cast<unsigned char>(s[i + 1]);
+    if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 >= 0x90))
+      return control = false, i;  // overlong, surrogate or beyond U+10FFFF
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace
+
+std::string excerpt(std::string_view s, std::size_t max) {
+  std::string out;
+  std::size_t shown = 0;
+  for (; shown < s.size() && out.size() < max; ++shown) {
+    const auto c = static_cast<unsigned char>(s[shown]);
+    if (c < 0x20 || c == 0x7F) out += fmt::format("\\x{:02X}", c);
+    else out += static_cast<char>(c);
+  }
+  if (shown < s.size()) out += fmt::format("... ({} more bytes)", s.size() - shown);
+  return out;
+}
 
 DeckError::DeckError(std::vector<Diagnostic> errors)
     : std::runtime_error([&] {
         std::string s;
-        for (std::size_t i = 0; i < errors.size(); ++i) {
+        for (std::size_t i = 0; i < errors.size() && i < kMaxErrors; ++i) {
           if (i) s += '\n';
           s += errors[i].message;
         }
+        if (errors.size() > kMaxErrors) s += fmt::format("\n... and {} more errors", errors.size() - kMaxErrors);
         return s;
       }()),
       errors_(std::move(errors)) {}
@@ -217,13 +276,33 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
   Deck deck;
   deck.file = std::string(file_name);
   std::vector<Diagnostic> errors;
-  auto where = [&](const SourceLine& l) { return fmt::format("{}:{}: {}", file_name, l.number, trim(l.text)); };
+  auto where = [&](const SourceLine& l) { return fmt::format("{}:{}: {}", file_name, l.number, excerpt(trim(l.text))); };
+  if (source.starts_with("\xEF\xBB\xBF")) source.remove_prefix(3);  // a UTF-8 byte-order mark
 
-  bool started = false, need_title = false, stopped = false;
+  bool started = false, need_title = false, stopped = false, said_no_start = false;
   long nball = 0;
   for (const SourceLine& line : split_lines(source)) {
+    auto err = [&](const std::string& what) { errors.push_back({line.number, where(line) + ": " + what}); };
+    bool control = false;
+    if (std::size_t at = bad_byte(line.text, control); at != std::string_view::npos) {
+      const auto byte = static_cast<unsigned char>(line.text[at]);
+      if (control) {  // a binary file: one error, nothing else read
+        errors.assign(1, {line.number, fmt::format("{}:{}: byte 0x{:02X} at column {}: expected a text deck (is this a "
+                                                   "binary file?)",
+                                                   file_name, line.number, byte, at + 1)});
+        break;
+      }
+      if (need_title || (!line.words.empty() && at < line.text.find('*'))) {
+        err(fmt::format("byte 0x{:02X} at column {} is not UTF-8: expected UTF-8 text (a Latin-1 deck converts with "
+                        "iconv -f latin1 -t utf-8)",
+                        byte, at + 1));
+        need_title = false;
+        continue;
+      }
+    }
     if (need_title) {
-      deck.commands.back().title = trim(line.text);
+      if (!deck.commands.empty() && deck.commands.back().id == CommandId::Start)
+        deck.commands.back().title = trim(line.text);
       need_title = false;
       continue;
     }
@@ -232,7 +311,6 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
       deck.warnings.push_back({line.number, where(line) + ": commands after STOP are not run"});
       break;
     }
-    auto err = [&](const std::string& what) { errors.push_back({line.number, where(line) + ": " + what}); };
     auto m = match_keyword(line.words[0], command_keywords());
     if (m.index < 0) {
       if (m.ambiguous()) {
@@ -241,9 +319,9 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
           if (!c.empty()) c += " or ";
           c += command_keywords()[k].name;
         }
-        err(fmt::format("'{}' is ambiguous: it could be {}", line.words[0], c));
+        err(fmt::format("'{}' is ambiguous: it could be {}", excerpt(line.words[0]), c));
       } else {
-        err(fmt::format("unknown command '{}'", line.words[0]));
+        err(fmt::format("unknown command '{}'", excerpt(line.words[0])));
       }
       continue;
     }
@@ -258,7 +336,8 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
         continue;
       }
     } else if (!started) {
-      err(fmt::format("expected START or RESTART before {}", spec.name));
+      if (!said_no_start) err(fmt::format("expected START or RESTART before {}", spec.name));
+      said_no_start = true;  // once, not for every command that follows
       continue;
     }
     FormResult best;
@@ -280,12 +359,16 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
     }
     if (!found) {
       err(fmt::format("{}; {}", best.error, usage_of(spec)));
+      if (spec.id == CommandId::Start || spec.id == CommandId::Restart) {
+        started = true;  // the rest is checked as after a good START: one error, not one a line
+        need_title = spec.id == CommandId::Start;
+      }
       continue;
     }
     if (!best.warning.empty()) deck.warnings.push_back({line.number, where(line) + ": " + best.warning});
     Command c = std::move(best.cmd);
     c.line = line.number;
-    c.source = trim(line.text);
+    c.source = excerpt(trim(line.text), 4096);
     switch (spec.id) {
       case CommandId::Start:
         started = true;
@@ -298,6 +381,7 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
         break;
       case CommandId::New:
         started = false;
+        said_no_start = false;
         break;
       case CommandId::Stop:
         stopped = true;
@@ -307,7 +391,12 @@ Deck parse_deck(std::string_view source, std::string_view file_name) {
     }
     deck.commands.push_back(std::move(c));
   }
-  if (need_title) deck.commands.back().title.clear();
+  if (need_title && !deck.commands.empty() && deck.commands.back().id == CommandId::Start)
+    deck.commands.back().title.clear();
+  if (errors.empty() && deck.commands.empty())
+    errors.push_back({0, fmt::format("{}: the deck has no commands: expected START or RESTART (a deck of blank and "
+                                     "comment lines runs nothing)",
+                                     file_name)});
   if (!errors.empty()) throw DeckError(std::move(errors));
   return deck;
 }

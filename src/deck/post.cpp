@@ -64,10 +64,12 @@ std::vector<std::string> post_figures(const std::string& csv_path, const PostOpt
   std::string stem = (std::filesystem::path(dir) / p.stem()).string();
 
   const auto& cycle = s.at("cycle", csv_path);
+  double from = static_cast<double>(std::max(0L, o.from_cycle));
+  if (o.from_cycle < 0 && s.columns.count("zero_cycle") && s.rows() > 0) from = s.columns.at("zero_cycle").back();
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < s.rows(); ++i)
-    if (cycle[i] >= static_cast<double>(o.from_cycle)) keep.push_back(i);
-  if (keep.empty()) throw std::runtime_error(fmt::format("{}: no rows at or after cycle {}", csv_path, o.from_cycle));
+    if (cycle[i] >= from) keep.push_back(i);
+  if (keep.empty()) throw std::runtime_error(fmt::format("{}: no rows at or after cycle {}", csv_path, from));
   auto col = [&](const std::string& name, double scale) {
     const auto& c = s.at(name, csv_path);
     std::vector<double> v;
@@ -91,8 +93,10 @@ std::vector<std::string> post_figures(const std::string& csv_path, const PostOpt
     plot::Figure f;
     f.title = title + ": deviatoric stress";
     f.axes().xlabel = xlabel;
-    f.axes().ylabel = "deviatoric stress q (kPa)";
-    f.axes().add("q", x, col("q", 1e-3), plot::Style::LineAndMarkers);
+    const bool signed_q = s.columns.count("qs") > 0;
+    f.axes().ylabel = signed_q ? "deviatoric stress s1ms2 - s33 (kPa, axial compression positive)"
+                               : "deviatoric stress q (kPa)";
+    f.axes().add("q", x, signed_q ? col("qs", -1e-3) : col("q", 1e-3), plot::Style::LineAndMarkers);
     f.axes().legend = false;
     save(f, "q");
   }

@@ -23,10 +23,13 @@ Series read_csv_series(const std::string& path);
 struct PostOptions {
   std::string out_dir;        // default: the CSV's directory
   bool axial = false;         // x axis: axial strain -e33 instead of deviatoric strain -ed
-  long from_cycle = 0;        // rows with cycle >= from_cycle (e.g. the start of the test)
+  // Rows with cycle >= from_cycle (e.g. the start of the test); -1: from the last ZERO STRAIN (the
+  // CSV's zero_cycle), so that compaction and test are not drawn as one curve.
+  long from_cycle = -1;
 };
 
-// Writes NAME_q, NAME_ev, NAME_vma_coord, NAME_contacts (.png and .svg); returns the files.
+// Writes NAME_q (the signed deviatoric stress s1ms2 - s33 where the CSV has it: loading and
+// unloading apart), NAME_ev, NAME_vma_coord, NAME_contacts (.png and .svg); returns the files.
 std::vector<std::string> post_figures(const std::string& csv_path, const PostOptions& o);
 
 }  // namespace asbal::deck

@@ -168,7 +168,10 @@ void check(cairo_surface_t* s, const std::string& path) {
 void rename_into(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot rename: {}", path, ec.message()));
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot rename: {}", path, ec.message()));
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // ParaView files: particles as .vtp points (radius, velocity, spin, displacement, types, id),
-// contacts as .vtp lines (normal force, shear force, type, gap, sliding), and one .pvd time
-// series for each, rewritten after every snapshot (all files by temporary name and rename).
+// contacts as .vtp lines (normal force, shear force, type, gap, sliding), the cell's outline as
+// .vtp lines, and one .pvd time series for particles and one for contacts, each with the cell as
+// its part 1, rewritten after every snapshot (all files by temporary name and rename). The arrays
+// are raw appended binary.
 #pragma once
 
 #include <string>
@@ -12,6 +14,7 @@ namespace asbal::deck {
 
 std::string particles_vtp(const dem::Particles& p);
 std::string contacts_vtp(const dem::Particles& p, const std::vector<dem::ContactView>& c);
+std::string cell_vtp(const dem::Vec3& edges, double shear_step);
 
 class VtkWriter {
  public:

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -66,6 +67,7 @@ struct Measurement {
   double s0 = 0;                       // (s11 + s22 + s33)/3
   double s1ms2 = 0;                    // (s11 + s22)/2
   double q = 0;                        // |s33 − (s11 + s22)/2|
+  double q_signed = 0;                 // s33 − (s11 + s22)/2 (negative in axial compression)
   double sp1 = 0, sp2 = 0, sp3 = 0;    // principal stresses, ascending (sp1 most compressive)
   double vma = 0;                      // 1 − V_spheres/V_cell
   double coord = 0;                    // 2·(force-carrying contacts)/particles
@@ -93,13 +95,25 @@ struct ContactView {
   bool sliding = false;
 };
 
-enum class ConstantsMode { AsGiven, FromBinderFilm };
+// What the engine accepts, so that the memory and time a run takes are bounded by its input.
+// About 1.1 kB of memory a particle (docs/performance.md): 10^7 particles need about 11 GB.
+inline constexpr long kMaxParticles = 10'000'000;
+// The strain of the cell in one cycle, |ė|·Δt of any rate (GRID or the servo's): more and the cell
+// runs away from its particles (each cycle rebuilds the neighbour list, then the cell grows without bound).
+inline constexpr double kMaxStrainPerCycle = 0.01;
+// A cell edge may not grow or shrink by more than this factor from its START (or RESTART) value.
+inline constexpr double kMaxCellChange = 1e3;
 
+struct EngineTesting;  // dem/engine_testing.hpp
+
+// Every setter checks its arguments and throws std::invalid_argument naming the command, the value
+// and what was expected; cycle() checks what only the whole set tells (a sphere larger than the
+// cell, the spheres' volume above the cell's, contradictory servo targets).
 class Engine {
  public:
   // START xmax ymax zmax nbox nball: nbox is a hint (the cell list picks its own boxes), nball the
-  // particle capacity (GENERATE/CREATE beyond it throw). The seed drives GENERATE.
-  Engine(double xmax, double ymax, double zmax, int nbox, int nball, std::uint64_t seed);
+  // particle capacity, 0..kMaxParticles (GENERATE/CREATE beyond it throw). The seed drives GENERATE.
+  Engine(double xmax, double ymax, double zmax, long nbox, long nball, std::uint64_t seed);
   Engine(const Engine&);
   Engine& operator=(const Engine&);
   Engine(Engine&&) noexcept;
@@ -111,9 +125,10 @@ class Engine {
   void set_density(int isize, double d);       // DENSITY d isize
   // GENERATE n isize isurf: uniform random centres in the cell, overlapping candidates rejected
   // (placed in the order the commands come, as ASBAL: give larger sizes first). Each candidate uses
-  // three draws (x, y, z) of std::mt19937_64 converted as (u >> 11)·2^-53. Throws after
-  // max_attempts·n rejected candidates.
-  void generate(int n, int isize, int isurf, long max_attempts_per_particle = 100000);
+  // three draws (x, y, z) of std::mt19937_64 converted as (u >> 11)·2^-53. Throws at once when the
+  // spheres would fill more of the cell than spheres can (π/√18), and after
+  // max_attempts_per_particle rejected candidates in a row (the cell is full for random placement).
+  void generate(long n, int isize, int isurf, long max_attempts_per_particle = 100000);
   void discard_random(long n);                 // GEN SEED n
   int create(const Vec3& x, int isize, int isurf);  // CREATE; returns the index
   int particle_count() const;
@@ -135,7 +150,7 @@ class Engine {
   void set_gravity(const Vec3& g);             // GRAVITY
   void set_grid(double ed11, double ed22, double ed33, double ed12, double ed23, double ed31);  // GRID
   void set_gain(double gain, double edmax);    // GAIN
-  void set_servo_mode(int mode);               // MODE 0 | 1
+  void set_servo_mode(ServoMode mode);         // MODE 0 | 1
   // FIX: flags = {vx, vy, vz, wx, wy, wz}; a fixed component keeps its current value.
   void fix(int particle, const std::array<bool, 6>& flags);
   void fix_all(const std::array<bool, 6>& flags);
@@ -149,17 +164,21 @@ class Engine {
   void set_binder_tension(bool on);                    // default off (ASBAL)
   void set_contact_law(const std::string& name);       // default "asbal"; see contact_law_names()
   void set_contact_law(std::shared_ptr<const ContactLaw> law);  // a custom law (tests)
-  void set_threads(int n);                             // OpenMP threads; results do not depend on it
-  void set_overlap_limit(double fraction_of_radius);   // guard; default 0.5
-  // The motion step through its general loop (the one fixed particles and 2-D need) even when the
-  // vector one applies; the results are the same (a test compares them).
-  void set_general_motion(bool on);
-  void zero_strains();                                 // strain reference := now (keeps the cell)
+  void set_threads(int n);                             // 1..kMaxThreads; results do not depend on it
+  void set_overlap_limit(double fraction_of_radius);   // guard, (0, 1]; default 0.5
+  void set_seed(std::uint64_t seed);                   // SEED: GENERATE's generator restarted
+  void zero_strains();                                 // ZERO STRAIN: strain reference := now (keeps the cell)
+  // Checked at each cycle boundary: once *flag is nonzero, cycle() ends after one more cycle (which
+  // measures, as the last of a call does) and returns. Null: none. Not state.
+  void set_stop_flag(const std::atomic<int>* flag);
+  static constexpr int kMaxThreads = 1024;
 
   // --- running ---------------------------------------------------------------------------------
   using Progress = std::function<void(const Measurement&)>;
-  // CYCLE n [targets]: throws NumericalError from a guard (the state is that of the failed cycle).
-  void cycle(long n, const ServoTargets& targets = {}, const Progress& progress = {},
+  // CYCLE n [targets]: throws NumericalError from a guard (the state is that of the failed cycle),
+  // std::invalid_argument before the first cycle where the set-up cannot run (see above). Returns
+  // the cycles run: n, or fewer when the stop flag was raised.
+  long cycle(long n, const ServoTargets& targets = {}, const Progress& progress = {},
              long progress_every = 0);
   double time_step() const;                    // Δt = f·2·sqrt(m_min/k_max) (model.md §6)
 
@@ -172,6 +191,10 @@ class Engine {
 
   // --- reading ---------------------------------------------------------------------------------
   Measurement measure() const;
+  const Settings& settings() const;            // everything the setters set
+  const SurfacePair& surface_pair(int isurf, int jsurf) const;  // NORMAL … COHESION of a pair, 1..5
+  const SizeType& size_type(int isize) const;  // RADIUS, DENSITY, HERTZ of a size type, 1..5
+  std::array<double, 6> strain_rates() const;  // ed11 ed22 ed33 ed12 ed23 ed31 (servo-adjusted)
   const Particles& particles() const;          // positions in [0, L), fluctuating velocities, …
   int contact_count() const;
   // the Verlet list: pairs listed (contacts and pairs within the skin) and rebuilds so far
@@ -194,6 +217,7 @@ class Engine {
   void deserialize(const std::vector<std::uint8_t>& bytes);  // throws std::runtime_error if malformed
 
  private:
+  friend struct EngineTesting;  // dem/engine_testing.hpp
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

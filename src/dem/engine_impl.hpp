@@ -35,7 +35,13 @@ struct Engine::Impl {
   EngineState s;
   std::shared_ptr<const ContactLaw> law;
   int threads = 1;
-  bool general_motion = false;  // set_general_motion
+  bool general_motion = false;  // EngineTesting::set_general_motion
+  const std::atomic<int>* stop = nullptr;  // set_stop_flag
+  Vec3 cell_ref = Vec3::Ones();  // the cell at START or the last restore (kMaxCellChange)
+  double diameter_max = 0;       // of the particles, at the start of cycle()
+  void check_cycle_start(double dt, const ServoTargets& t) const;  // engine_checks.cpp
+  void check_step(double dt) const;                               // engine_checks.cpp: after each step
+  std::string no_time_step() const;                               // engine_checks.cpp: why dt() is 0
 
   // Derived from the settings before each run of cycles (not state).
   std::vector<PairConstants> constants;  // index pair_index(surf a, surf b, size a, size b)

@@ -37,7 +37,8 @@ Measurement Engine::measure() const {
   m.s31 = sym(2, 0);
   m.s0 = (m.s11 + m.s22 + m.s33) / 3.0;
   m.s1ms2 = 0.5 * (m.s11 + m.s22);
-  m.q = std::abs(m.s33 - m.s1ms2);
+  m.q_signed = m.s33 - m.s1ms2;
+  m.q = std::abs(m.q_signed);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sym, Eigen::EigenvaluesOnly);
   m.sp1 = eig.eigenvalues()[0];
   m.sp2 = eig.eigenvalues()[1];

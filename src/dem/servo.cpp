@@ -12,7 +12,7 @@ void Engine::Impl::servo(const ServoTargets& t) {
   auto clip = [&](double e) { return st.edmax > 0 ? std::clamp(e, -st.edmax, st.edmax) : e; };
   // mode 0: ė ← ė + g·error; mode 1: ė = g·error; then |ė| ≤ edmax
   auto servo_rate = [&](double rate, double error) {
-    return clip(st.servo_mode == 1 ? st.gain * error : rate + st.gain * error);
+    return clip(st.servo_mode == ServoMode::Direct ? st.gain * error : rate + st.gain * error);
   };
   if (t.s0) {  // the mean rate is controlled; the deviatoric rates stay as they are
     const double mean = (s.rate[0] + s.rate[1] + s.rate[2]) / 3.0;

@@ -19,6 +19,12 @@ namespace asbal::dem {
 
 inline constexpr int kTypes = 5;  // size and surface types 1..5
 
+// MODE 0: the servo adds g·error to the rate (ė ← ė + g·error); MODE 1: it sets it (ė = g·error).
+enum class ServoMode : int { Incremental = 0, Direct = 1 };
+// CONSTANTS AS-GIVEN: the deck's binder constants are the contact's; FILM: they are the binder's
+// moduli and viscosities, turned into a contact's through the film's area and thickness.
+enum class ConstantsMode : int { AsGiven = 0, FromBinderFilm = 1 };
+
 // Burgers parameters of the binder in one direction, as the deck gives them (E1 λ1 E2 λ2).
 using Burgers = rheology::Burgers;
 
@@ -73,10 +79,10 @@ struct Settings {
   double fraction = 0.05;
   Vec3 gravity = Vec3::Zero();
   double gain = 0, edmax = 0;
-  int servo_mode = 0;
+  ServoMode servo_mode = ServoMode::Incremental;
   bool two_d = false;
   BinderIntegration integration = BinderIntegration::Exact;
-  int constants_mode = 0;            // ConstantsMode
+  ConstantsMode constants_mode = ConstantsMode::AsGiven;
   bool binder_tension = false;
   std::string law_name = "asbal";
   double overlap_limit = 0.5;

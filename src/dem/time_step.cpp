@@ -41,7 +41,7 @@ void Engine::Impl::prepare() {
           c.lmin = sp.lmin;
           c.binder_tension = st.binder_tension;
           c.integration = st.integration;
-          if (st.constants_mode == static_cast<int>(ConstantsMode::FromBinderFilm) && sp.lmin > 0) {
+          if (st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0) {
             const double area = binder_area(A.radius, B.radius, sp.lmin);
             c.binder_n = from_binder_film(sp.bn, area, sp.lmin, false);
             c.binder_s = from_binder_film(sp.bs, area, sp.lmin, true);

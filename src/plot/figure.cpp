@@ -67,22 +67,55 @@ std::pair<double, double> data_range(const Axes& ax, bool x_axis) {
   return nice_range(lo, hi, s);
 }
 
+// cairo draws nothing more on a surface after a string that is not UTF-8 (every later call fails):
+// invalid bytes are drawn as U+FFFD instead.
+std::string valid_utf8(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : c >= 0xC2 && c < 0xE0 ? 2 : c >= 0xE0 && c < 0xF0 ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    if (len > 1 && i + len <= s.size()) {
+      for (int k = 1; k < len; ++k)
+        if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) len = 0;
+      if (len) {
+        const unsigned c1 = static_cast<unsigned char>(s[i + 1]);
+        if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 >= 0x90))
+          len = 0;
+      }
+    } else if (len > 1) {
+      len = 0;
+    }
+    if (len == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    } else {
+      out.append(s, i, static_cast<std::size_t>(len));
+      i += static_cast<std::size_t>(len);
+    }
+  }
+  return out;
+}
+void show_text(cairo_t* cr, const std::string& s) { cairo_show_text(cr, valid_utf8(s).c_str()); }
+void text_extents(cairo_t* cr, const std::string& s, cairo_text_extents_t* e) {
+  cairo_text_extents(cr, valid_utf8(s).c_str(), e);
+}
+
 void text_at(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay) {
   cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
+  text_extents(cr, s, &e);
   cairo_move_to(cr, x - ax * e.x_advance - e.x_bearing * 0, y + ay * e.height);
-  cairo_show_text(cr, s.c_str());
+  show_text(cr, s);
 }
 
 // Width of a label; log labels are "10" with a raised exponent.
 double label_width(cairo_t* cr, const std::string& base, const std::string& sup, double size) {
   cairo_text_extents_t e;
   cairo_set_font_size(cr, size);
-  cairo_text_extents(cr, base.c_str(), &e);
+  text_extents(cr, base, &e);
   double w = e.x_advance;
   if (!sup.empty()) {
     cairo_set_font_size(cr, 0.7 * size);
-    cairo_text_extents(cr, sup.c_str(), &e);
+    text_extents(cr, sup, &e);
     w += e.x_advance;
     cairo_set_font_size(cr, size);
   }
@@ -93,13 +126,13 @@ void label_at(cairo_t* cr, const std::string& base, const std::string& sup, doub
   const double w = label_width(cr, base, sup, size);
   cairo_set_font_size(cr, size);
   cairo_move_to(cr, x - ax * w, y);
-  cairo_show_text(cr, base.c_str());
+  show_text(cr, base);
   if (!sup.empty()) {
     double cx, cy;
     cairo_get_current_point(cr, &cx, &cy);
     cairo_set_font_size(cr, 0.7 * size);
     cairo_move_to(cr, cx, cy - 0.45 * size);
-    cairo_show_text(cr, sup.c_str());
+    show_text(cr, sup);
     cairo_set_font_size(cr, size);
   }
 }
@@ -230,7 +263,7 @@ void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, dou
   double tw = 0;
   for (auto k : named) {
     cairo_text_extents_t e;
-    cairo_text_extents(cr, ax.series[k].name.c_str(), &e);
+    text_extents(cr, ax.series[k].name, &e);
     tw = std::max(tw, e.x_advance);
   }
   const double row = 1.2 * fs, bw = tw + 3.2 * fs, bh = row * static_cast<double>(named.size()) + 0.5 * fs;
@@ -254,7 +287,7 @@ void draw_panel(cairo_t* cr, const Axes& ax, double x0, double y0, double w, dou
     if (s.style != Style::Line) cairo_arc(cr, bx + 1.3 * fs, yy, 0.25 * fs, 0, 2 * std::numbers::pi), cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_move_to(cr, bx + 2.7 * fs, yy + 0.3 * fs);
-    cairo_show_text(cr, s.name.c_str());
+    show_text(cr, s.name);
   }
 }
 

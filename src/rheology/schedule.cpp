@@ -181,6 +181,13 @@ std::vector<Sample> respond(const Element& element, const Schedule& schedule, do
   validate(element);
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(fmt::format("sample interval dt must be positive, got {}", dt));
   if (schedule.stages.empty()) throw std::invalid_argument("empty strain-rate schedule");
+  // The samples are kept in memory (32 bytes each): their number is bounded before any is made.
+  const double span = schedule.stages.back().t_end - schedule.t_begin();
+  const double samples = span / dt + 2.0 * static_cast<double>(schedule.stages.size()) + 1;
+  if (!(samples <= static_cast<double>(kMaxSamples)))
+    throw std::invalid_argument(fmt::format("the schedule's {:g} s at a sample interval of {:g} s make {:.3g} samples "
+                                            "(expected at most {}, about {} MB): a longer --dt or a shorter schedule",
+                                            span, dt, samples, kMaxSamples, kMaxSamples * sizeof(Sample) / 1000000));
   if (const auto* m = std::get_if<Maxwell>(&element)) return run(MaxwellRun{*m, sigma0}, schedule, dt, how);
   if (const auto* k = std::get_if<Kelvin>(&element)) return run(KelvinRun{*k, sigma0 / k->E}, schedule, dt, how);
   const auto& b = std::get<Burgers>(element);

@@ -54,6 +54,7 @@ enum class Evaluation {
 // The response from t_begin to t_end, sampled every dt on the grid t_begin + k dt plus the stage
 // boundaries. The element starts at stress sigma0 with its dashpots at rest (Burgers: Kelvin spring
 // carrying sigma0; Kelvin: strain sigma0/E).
+inline constexpr long kMaxSamples = 10'000'000;  // respond(): at most this many samples (320 MB), or it throws
 std::vector<Sample> respond(const Element& element, const Schedule& schedule, double dt,
                             Evaluation how = Evaluation::ClosedForm, double sigma0 = 0);
 

@@ -1,6 +1,7 @@
 #include "validation/experiments.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -193,14 +194,28 @@ std::vector<RunResult> run_all(const std::vector<RunSpec>& specs, const RunnerOp
   std::vector<std::exception_ptr> errors(specs.size());
   std::atomic<std::size_t> next{0};
   std::mutex print;
+  std::size_t done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto show = [&](const char* last) {  // under `print`
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double left = done ? secs / static_cast<double>(done) * static_cast<double>(specs.size() - done) : 0;
+    std::fprintf(stderr, "\r  asbal validate: %zu of %zu runs done (last %s), %.0f s so far, about %.0f s left   ", done,
+                 specs.size(), last, secs, left);
+    if (done == specs.size()) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+  if (opt.progress) {
+    std::lock_guard lock(print);
+    show("none yet");
+  }
   auto worker = [&] {
     for (std::size_t k = next++; k < specs.size(); k = next++) {
       try {
         out[k] = run_one(specs[k], opt);
-        if (opt.verbose) {
-          std::lock_guard lock(print);
-          std::fprintf(stderr, "asbal validate: %s done (%.1f s)\n", specs[k].id.c_str(), out[k].seconds);
-        }
+        std::lock_guard lock(print);
+        ++done;
+        if (opt.verbose) std::fprintf(stderr, "asbal validate: %s done (%.1f s)\n", specs[k].id.c_str(), out[k].seconds);
+        else if (opt.progress) show(specs[k].id.c_str());
       } catch (...) {
         errors[k] = std::current_exception();
       }

@@ -65,6 +65,7 @@ struct RunnerOptions {
   std::string work_dir = "out/validate";
   int workers = 2;                    // runs at a time (each run uses one engine thread)
   bool verbose = false;               // a line on stderr per finished run
+  bool progress = false;              // a progress line on stderr (a terminal), rewritten per finished run
 };
 
 // Runs every spec (independent runs, `workers` at a time; the results do not depend on it) and

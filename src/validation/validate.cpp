@@ -42,6 +42,7 @@ Validation run_validation(const ValidateOptions& opt) {
   ro.work_dir = opt.work_dir;
   ro.workers = opt.workers;
   ro.verbose = opt.verbose;
+  ro.progress = opt.progress;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<RunResult> results = run_all(specs, ro);
   v.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

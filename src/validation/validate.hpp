@@ -22,6 +22,7 @@ struct ValidateOptions {
   int seeds = 3;
   int workers = 2;
   bool verbose = false;
+  bool progress = false;                 // a progress line on stderr (set when it is a terminal)
   std::set<Group> groups;                // only these experiments (empty: all)
 };
 

@@ -38,7 +38,7 @@ TEST(DeckBindings, ExtensionsSetTheEngine) {
   DeckRunResult r = run(kStart + "BINDER ASBAL1995\nCONS FILM\nTENSION ON\nSTOP\n", scratch_dir("ext"));
   auto st = r.in->engine()->capture();
   EXPECT_EQ(st.set.integration, dem::BinderIntegration::Asbal1995);
-  EXPECT_EQ(st.set.constants_mode, static_cast<int>(dem::ConstantsMode::FromBinderFilm));
+  EXPECT_EQ(st.set.constants_mode, dem::ConstantsMode::FromBinderFilm);
   EXPECT_TRUE(st.set.binder_tension);
   DeckRunResult d = run(kStart + "STOP\n", scratch_dir("defaults"));
   auto sd = d.in->engine()->capture();

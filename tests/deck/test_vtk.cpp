@@ -23,8 +23,16 @@ const char* kCheck = R"(
 import sys, xml.etree.ElementTree as ET, vtk
 d = sys.argv[1]
 for kind in ("particles", "contacts"):
-    sets = ET.parse(f"{d}/v_{kind}.pvd").getroot().find("Collection").findall("DataSet")
+    every = ET.parse(f"{d}/v_{kind}.pvd").getroot().find("Collection").findall("DataSet")
+    sets = [s for s in every if s.get("part") == "0"]
     print(kind, "steps", len(sets), " ".join(s.get("timestep") for s in sets))
+    cells = [s for s in every if s.get("part") == "1"]
+    c = vtk.vtkXMLPolyDataReader()
+    c.SetFileName(f"{d}/" + cells[-1].get("file"))
+    c.Update()
+    b = c.GetOutput().GetBounds()
+    print(kind, "cell", len(cells), "points", c.GetOutput().GetNumberOfPoints(), "lines", c.GetOutput().GetNumberOfLines(),
+          "bounds", " ".join(f"{x:.6g}" for x in b))
     r = vtk.vtkXMLPolyDataReader()
     r.SetFileName(f"{d}/" + sets[-1].get("file"))
     r.Update()
@@ -56,6 +64,9 @@ TEST(DeckVtk, ParaviewFilesReadBackWithVtk) {
   EXPECT_NE(got.find("particles steps 4 0 "), std::string::npos) << got;
   EXPECT_NE(got.find(fmt::format(" {}\ncontacts", r.final.time)), std::string::npos) << got;  // last timestep = end time
   has("particles points 12 verts 12 lines 0");
+  const dem::Vec3 L = in.engine()->cell();
+  has(fmt::format("particles cell 4 points 8 lines 12 bounds 0 {:.6g} 0 {:.6g} 0 {:.6g}", L.x(), L.y(), L.z()));
+  EXPECT_NE(read_text(dir + "/v_vtk/particles_00000025.vtp").find("<AppendedData encoding=\"raw\">"), std::string::npos);
   has("particles array radius 1 12 (5.0, 5.0)");  // RAD 5 1
   EXPECT_NE(got.find("particles array velocity 3 12 "), std::string::npos);
   EXPECT_NE(got.find("particles array spin 3 12 "), std::string::npos);

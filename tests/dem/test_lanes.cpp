@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dem/bench.hpp"
+#include "dem/engine_testing.hpp"
 #include "test_engine_support.hpp"
 
 namespace asbal::dem {
@@ -134,7 +135,7 @@ TEST(Lanes, VectorMotionMatchesTheGeneralLoopBitwise) {
     Engine e = sample(BenchMode::Binder, true, false, false);
     e.set_damping(0.5, 200, true, true);  // mass- and stiffness-proportional
     e.set_gravity(Vec3(0.3, -9.81, 0.1));
-    e.set_general_motion(general);
+    EngineTesting::set_general_motion(e, general);
     e.cycle(testing::kSanitized ? 40 : 400);
     ends.push_back(e.capture());
   }

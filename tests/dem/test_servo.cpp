@@ -57,7 +57,7 @@ TEST(Servo, ConstantMeanStressHeldWithinOnePercent) {
   // |S0 − target| < 1 % of target over the checked cycles while the axial stress keeps changing.
   Engine e = bonded_sample();
   ASSERT_GT(2.0 * static_cast<double>(e.measure().n_contacts) / kParticles, 5.0);  // a connected network
-  e.set_servo_mode(1);
+  e.set_servo_mode(ServoMode::Direct);
   e.set_gain(3e-6, 3e-2);  // edmax high enough to reach the target within the settling cycles
   e.set_grid(0, 0, -1e-3, 0, 0, 0);
   ServoTargets t;
@@ -76,7 +76,7 @@ TEST(Servo, UnconfinedCompressionHoldsLateralStressesAtZero) {
   // S11 = S22 = 0 (mode 1) with ed33 = −1e-3 /s: |S11|, |S22| < 1 kPa after settling while S33
   // builds up in compression (beyond 10 kPa) and the sides expand (Poisson effect).
   Engine e = bonded_sample();
-  e.set_servo_mode(1);
+  e.set_servo_mode(ServoMode::Direct);
   e.set_gain(3e-6, 3e-3);
   e.set_grid(0, 0, -1e-3, 0, 0, 0);
   ServoTargets t;
@@ -95,7 +95,7 @@ TEST(Servo, UnconfinedCompressionHoldsLateralStressesAtZero) {
 TEST(Servo, RatesAreClippedToEdmaxAndModeOneSetsThemDirectly) {
   // mode 1: ė11 = g·(S11 − σ11) on the first cycle from a stress-free state is g·target; clipped at edmax.
   Engine e = bonded_sample();
-  e.set_servo_mode(1);
+  e.set_servo_mode(ServoMode::Direct);
   e.set_gain(1e-9, 1e-4);
   ServoTargets t;
   t.s11 = -5e4;
@@ -104,7 +104,7 @@ TEST(Servo, RatesAreClippedToEdmaxAndModeOneSetsThemDirectly) {
   e.set_gain(1e-8, 1e-4);
   e.cycle(1, t);
   EXPECT_DOUBLE_EQ(e.measure().ed11, -1e-4);     // 5e-4 clipped to edmax
-  EXPECT_THROW(e.set_servo_mode(2), std::invalid_argument);
+  EXPECT_THROW(e.set_servo_mode(static_cast<ServoMode>(2)), std::invalid_argument);
 }
 
 TEST(Servo, ModeZeroAddsGainTimesErrorEachCycle) {

@@ -1,0 +1,14 @@
+// Knobs of the engine that exist for its tests only: not part of the API a deck, the CLI or Python use.
+#pragma once
+
+#include "dem/engine.hpp"
+
+namespace asbal::dem {
+
+struct EngineTesting {
+  // The motion step through its general loop (the one fixed particles and 2-D need) even when the
+  // vector one applies; the results are the same (a test compares them).
+  static void set_general_motion(Engine& e, bool on);
+};
+
+}  // namespace asbal::dem
