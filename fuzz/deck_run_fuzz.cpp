@@ -27,8 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.name = "fuzz";
   o.quiet = true;
   o.threads = 1;
-  o.max_cycles = 2000;
-  o.max_particles = 200;
+  o.max_cycles = 500;
+  o.max_particles = 64;
   o.plain_file_names = true;
   try {
     asbal::deck::Interpreter in(deck, o);

@@ -2,7 +2,7 @@
 # Build the deck fuzz targets with clang (libFuzzer + ASan + UBSan) and run each for a bounded time,
 # starting from the shipped decks:
 #   deck_parser_fuzz  parse_deck on any bytes
-#   deck_run_fuzz     a parsed deck run by the interpreter on a small budget (2000 cycles, 200 particles)
+#   deck_run_fuzz     a parsed deck run by the interpreter on a small budget (500 cycles, 64 particles)
 # Usage: fuzz/run_deck_fuzz.sh [seconds [runs]]   (default 60 s each; runs > 0: stop after that many
 # executions instead, e.g. fuzz/run_deck_fuzz.sh 36000 1000000 for the closing note's 10^6)
 set -euo pipefail

@@ -270,7 +270,9 @@ void add_rheology_element_commands(CLI::App& rheology) {
     add_element_options(*cmd, o->choice, "2.8 Maxwell, 2.9 Kelvin, 2.10 Burgers");
     cmd->add_option("--fmin", o->fmin, "Lowest frequency, Hz")->capture_default_str();
     cmd->add_option("--fmax", o->fmax, "Highest frequency, Hz")->capture_default_str();
-    cmd->add_option("--points", o->points, "Number of frequencies, log-spaced")->capture_default_str();
+    cmd->add_option("--points", o->points, "Number of frequencies, log-spaced (2..1000000)")
+        ->check(CLI::Range(2, 1000000))
+        ->capture_default_str();
     cmd->add_option("--out", o->out, "Output prefix (folders are created). Default: figure_N or sweep_NAME");
     cmd->add_flag("--json", o->json, "Print the table and the files written as JSON on standard output");
     cmd->add_flag("--no-plot", o->no_plot, "Write the CSV only");

@@ -34,8 +34,8 @@ struct RunOptions {
 };
 
 // What a run's outputs may grow to, checked before the first command runs (the deck's SERIES and
-// PARAVIEW intervals against its CYCLEs): NAME.csv about 0.5 kB a row, a ParaView snapshot about
-// 50 bytes a particle.
+// PARAVIEW intervals against its CYCLEs): NAME.csv about 0.6 kB a row, a ParaView snapshot about
+// 135 bytes a particle and 120 a contact (docs/limits.md).
 inline constexpr long kMaxCsvRows = 10'000'000;
 inline constexpr long kMaxSnapshots = 100'000;
 
