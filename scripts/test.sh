@@ -17,6 +17,6 @@ build/release/asbal bench --n 512 --mode all --threads 1,2 --cycles 50 --warmup 
   --packing-dir out/bench-smoke > out/bench-smoke.log 2>&1 || { cat out/bench-smoke.log; exit 1; }
 ASBAL=build/release/asbal DIR=out/bench-smoke ROUNDS=1 CYCLES=20 bench/scaling.sh 512 > out/scaling-smoke.log 2>&1 \
   || { cat out/scaling-smoke.log; exit 1; }
-echo "== deck-parser fuzzing (libFuzzer, bounded) =="
+echo "== deck fuzzing: the parser and the interpreter, 30 s each (libFuzzer) =="
 ./fuzz/run_deck_fuzz.sh 30
 echo "all tests passed"

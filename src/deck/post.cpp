@@ -56,13 +56,7 @@ Series read_csv_series(const std::string& path) {
   return s;
 }
 
-std::vector<std::string> post_figures(const std::string& csv_path, const PostOptions& o) {
-  Series s = read_csv_series(csv_path);
-  std::filesystem::path p(csv_path);
-  std::string dir = o.out_dir.empty() ? (p.parent_path().empty() ? "." : p.parent_path().string()) : o.out_dir;
-  std::filesystem::create_directories(dir);
-  std::string stem = (std::filesystem::path(dir) / p.stem()).string();
-
+std::vector<std::size_t> post_rows(const Series& s, const PostOptions& o, const std::string& csv_path) {
   const auto& cycle = s.at("cycle", csv_path);
   double from = static_cast<double>(std::max(0L, o.from_cycle));
   if (o.from_cycle < 0 && s.columns.count("zero_cycle") && s.rows() > 0) from = s.columns.at("zero_cycle").back();
@@ -70,6 +64,17 @@ std::vector<std::string> post_figures(const std::string& csv_path, const PostOpt
   for (std::size_t i = 0; i < s.rows(); ++i)
     if (cycle[i] >= from) keep.push_back(i);
   if (keep.empty()) throw std::runtime_error(fmt::format("{}: no rows at or after cycle {}", csv_path, from));
+  return keep;
+}
+
+std::vector<std::string> post_figures(const std::string& csv_path, const PostOptions& o) {
+  Series s = read_csv_series(csv_path);
+  std::filesystem::path p(csv_path);
+  std::string dir = o.out_dir.empty() ? (p.parent_path().empty() ? "." : p.parent_path().string()) : o.out_dir;
+  std::filesystem::create_directories(dir);
+  std::string stem = (std::filesystem::path(dir) / p.stem()).string();
+
+  const std::vector<std::size_t> keep = post_rows(s, o, csv_path);
   auto col = [&](const std::string& name, double scale) {
     const auto& c = s.at(name, csv_path);
     std::vector<double> v;

@@ -28,6 +28,9 @@ struct PostOptions {
   long from_cycle = -1;
 };
 
+// The rows post_figures draws: those at or after o.from_cycle, or the last ZERO STRAIN.
+std::vector<std::size_t> post_rows(const Series& s, const PostOptions& o, const std::string& csv_path);
+
 // Writes NAME_q (the signed deviatoric stress s1ms2 - s33 where the CSV has it: loading and
 // unloading apart), NAME_ev, NAME_vma_coord, NAME_contacts (.png and .svg); returns the files.
 std::vector<std::string> post_figures(const std::string& csv_path, const PostOptions& o);
