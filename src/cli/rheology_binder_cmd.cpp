@@ -484,9 +484,17 @@ void write_file_atomic(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", tmp));
     out << text;
     out.close();
-    if (!out) throw std::runtime_error(fmt::format("{}: write failed", tmp));
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error(fmt::format("{}: write failed", tmp));
+    }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot rename from {}: {}", path, tmp, ec.message()));
+  }
 }
 
 void add_rheology_binder_commands(CLI::App& rheology) {

@@ -107,7 +107,7 @@ class DeckError : public std::runtime_error {
   std::vector<Diagnostic> errors_;
 };
 
-// A piece of deck text fit for a message: control bytes as \xNN, at most `max` bytes shown.
+// A piece of deck text fit for a message: control bytes (but tab) as \xNN, at most `max` bytes shown.
 std::string excerpt(std::string_view s, std::size_t max = 80);
 
 // Parse a whole deck; throws DeckError listing every error found (what() lists the first 20).

@@ -253,7 +253,7 @@ std::string excerpt(std::string_view s, std::size_t max) {
   std::size_t shown = 0;
   for (; shown < s.size() && out.size() < max; ++shown) {
     const auto c = static_cast<unsigned char>(s[shown]);
-    if (c < 0x20 || c == 0x7F) out += fmt::format("\\x{:02X}", c);
+    if ((c < 0x20 && c != '\t') || c == 0x7F) out += fmt::format("\\x{:02X}", c);
     else out += static_cast<char>(c);
   }
   if (shown < s.size()) out += fmt::format("... ({} more bytes)", s.size() - shown);

@@ -137,6 +137,8 @@ template <class... F>
 struct overloaded : F... {
   using F::operator()...;
 };
+template <class... F>
+overloaded(F...) -> overloaded<F...>;  // for compilers without aggregate deduction (clang 14, the fuzz build)
 }  // namespace
 
 std::string element_kind(const Element& e) {
