@@ -22,7 +22,9 @@ using testing::small_deck_head;
 using testing::write_text;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr double kRefusal = 10;  // s: the bound of a refusal, under the sanitizers' slow-down
+// The sanitizer build (-O0) runs the placement about 200 times slower (GEN 1000 at its jam: 0.24 s
+// in release, 53 s there): a bound that still catches the hang (54 s in release before the fix).
+constexpr double kRefusal = 120;
 #else
 constexpr double kRefusal = 2;   // s: the bound of a refusal (issue 21)
 #endif
