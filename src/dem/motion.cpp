@@ -117,7 +117,8 @@ void Engine::Impl::move(double dt) {
   Particles& p = s.p;
   const Settings& st = s.set;
   const double* rate = s.rate.data();
-  const auto [lo, hi] = mass_damping(st, dt);
+  const MassDamping md = mass_damping(st, dt);  // not a structured binding: clang 14 (fuzz build) cannot share one with OpenMP
+  const double lo = md.lo, hi = md.hi;
   const int np = p.size();
   int bad_nan = INT_MAX, bad_move = INT_MAX;
   double moved2_max = free_moved.moved2_max;
