@@ -19,6 +19,6 @@ ASBAL=build/release/asbal DIR=out/bench-smoke ROUNDS=1 CYCLES=20 bench/scaling.s
   || { cat out/scaling-smoke.log; exit 1; }
 PYTHONPATH=build/release/python /usr/bin/python3 bench/python/sweep_bench.py --hold 2000 > out/sweep-bench-smoke.log 2>&1 \
   || { cat out/sweep-bench-smoke.log; exit 1; }
-echo "== deck-parser fuzzing (libFuzzer, bounded) =="
+echo "== deck fuzzing: the parser and the interpreter, 30 s each (libFuzzer) =="
 ./fuzz/run_deck_fuzz.sh 30
 echo "all tests passed"

@@ -138,7 +138,7 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
   c.def("cohesion", [](E& e, double coh, int i, int j, double acoh, std::optional<double> dmin) {
       check(C::Cohesion, {coh, double(i), double(j), acoh, dmin.value_or(0.0)});
       // dmin omitted (as Example 2's first COHESION): Lmin keeps its value, as in the deck
-      const double lmin = dmin ? *dmin : e.engine.capture().set.pairs[i - 1][j - 1].lmin;
+      const double lmin = dmin ? *dmin : e.engine.surface_pair(i, j).lmin;
       e.engine.set_cohesion(i, j, coh, acoh, lmin);
     }, py::arg("coh"), py::arg("itype"), py::arg("jtype"), py::arg("acoh"), py::arg("dmin") = py::none(),
     "COHESION coh itype jtype acoh [dmin]: particle and asphalt cohesion, and Lmin (kept when omitted).");
@@ -171,7 +171,7 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
     }, py::arg("g"), py::arg("edmax"), "GAIN g edmax: the stress servo's gain and largest strain rate.");
   c.def("mode", [](E& e, int mode) {
       check(C::Mode, {double(mode)});
-      e.engine.set_servo_mode(mode);
+      e.engine.set_servo_mode(mode ? dem::ServoMode::Direct : dem::ServoMode::Incremental);
     }, py::arg("mode"), "MODE 0|1: the servo mode.");
   c.def("fix", [](E& e, int ix, int iy, int iz, int irx, int iry, int irz, py::object iadd) {
       auto f = flags6(C::Fix, {ix, iy, iz, irx, iry, irz});
@@ -205,9 +205,7 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
   c.def("seed", [](E& e, long n) {
       check(C::Seed, {double(n)});
       e.check_no_views("SEED");
-      dem::EngineState st = e.engine.capture();
-      st.rng.seed(static_cast<std::uint64_t>(n));
-      e.engine.restore(st);
+      e.engine.set_seed(static_cast<std::uint64_t>(n));
     }, py::arg("n"), "SEED n: re-seed the random generator (GENERATE's places).");
   c.def("set_threads", [](E& e, int n) { e.engine.set_threads(n); }, py::arg("n"),
         "OpenMP threads of the engine (results do not depend on it).");

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"asbal — discrete-element simulation of hot mix asphalt (after K.G. Chang's ASBAL, 1995)"};
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
   asbal::cli::add_specimen_command(app);
   asbal::cli::add_lab_command(app);
   asbal::cli::add_sweep_command(app);
+  asbal::cli::refuse_non_finite(*rheology);
+  asbal::cli::refuse_non_finite(*app.get_subcommand("specimen"));
+  asbal::cli::refuse_non_finite(*app.get_subcommand("lab"));
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include <fmt/os.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/validators.hpp"
 #include "cli/commands.hpp"
 #include "plot/figure.hpp"
 #include "rheology/element_sets.hpp"
@@ -247,7 +248,7 @@ void add_rheology_element_commands(CLI::App& rheology) {
                     "stage per line")
         ->check(CLI::ExistingFile);
     cmd->add_option("--dt", o->dt, "Sample interval, s (stage boundaries are always sampled)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()->check(positive_number());
     cmd->add_option("--sigma0", o->sigma0, "Initial stress, Pa, with the dashpots at rest")->capture_default_str();
     cmd->add_option("--method", o->method,
                     "closed: the closed form of each stage; stepping: the stateful element advanced exactly per "
@@ -269,7 +270,9 @@ void add_rheology_element_commands(CLI::App& rheology) {
     add_element_options(*cmd, o->choice, "2.8 Maxwell, 2.9 Kelvin, 2.10 Burgers");
     cmd->add_option("--fmin", o->fmin, "Lowest frequency, Hz")->capture_default_str();
     cmd->add_option("--fmax", o->fmax, "Highest frequency, Hz")->capture_default_str();
-    cmd->add_option("--points", o->points, "Number of frequencies, log-spaced")->capture_default_str();
+    cmd->add_option("--points", o->points, "Number of frequencies, log-spaced (2..1000000)")
+        ->check(CLI::Range(2, 1000000))
+        ->capture_default_str();
     cmd->add_option("--out", o->out, "Output prefix (folders are created). Default: figure_N or sweep_NAME");
     cmd->add_flag("--json", o->json, "Print the table and the files written as JSON on standard output");
     cmd->add_flag("--no-plot", o->no_plot, "Write the CSV only");

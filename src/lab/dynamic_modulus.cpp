@@ -42,13 +42,13 @@ DynamicModulusResult dynamic_modulus(dem::Engine& e, const DynamicModulusOptions
   // exactly a period's divisor so that the fitted cycles are whole.
   const double dt0 = e.time_step();
   const long steps_per_period = std::max<long>(o.steps_per_period, static_cast<long>(std::ceil(period / dt0)));
-  const double fraction = e.capture().set.fraction;
+  const double fraction = e.settings().fraction;
   e.set_fraction(fraction * (period / static_cast<double>(steps_per_period)) / dt0);
   DynamicModulusResult r;
   r.dt = e.time_step();
   e.zero_strains();
   if (o.servo_gain > 0) {
-    e.set_servo_mode(1);
+    e.set_servo_mode(dem::ServoMode::Direct);
     e.set_gain(o.servo_gain, 10 * o.strain_amplitude * omega);
   }
   dem::ServoTargets lateral;

@@ -84,7 +84,7 @@ Specimen build_specimen(const MixDesign& mix, const SpecimenOptions& opt) {
   // Compaction: the servo holds S0 = −p (velocity mode), the rate clipped to strain_per_cycle.
   const double dt = e.time_step();
   const double edmax = opt.strain_per_cycle / dt;
-  e.set_servo_mode(1);
+  e.set_servo_mode(dem::ServoMode::Direct);
   e.set_gain(edmax / opt.pressure_Pa, edmax);
   dem::ServoTargets s0;
   s0.s0 = -opt.pressure_Pa;
