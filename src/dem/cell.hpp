@@ -8,20 +8,30 @@
 
 namespace asbal::dem {
 
+// The periods to take off one component d of a separation in a period L: none within a quarter
+// period (floor(d/L + 0.5) is 0 there whatever the rounding).
+inline double image_count(double d, double L) {
+  return !(std::abs(d) < 0.25 * L) ? std::floor(d * (1.0 / L) + 0.5) : 0.0;
+}
+
+// The nearest image of the separation d = xb − xa: y first (its image across the y boundary is
+// shifted in x by the step), then x and z. On components, for the scalar loops and the vector lanes.
+inline void nearest_image(double& dx, double& dy, double& dz, double Lx, double Ly, double Lz, double step) {
+  const double ky = image_count(dy, Ly);
+  dy -= ky * Ly;
+  dx -= ky * step;
+  const double kx = image_count(dx, Lx);
+  dx -= kx * Lx;
+  const double kz = image_count(dz, Lz);
+  dz -= kz * Lz;
+}
+
 struct CellGeom {
   Vec3 L = Vec3::Ones();
   double step = 0;  // x-offset of the image across the y boundary
 
-  // Nearest image of the separation d = xb − xa. Components within a quarter period are left
-  // alone: there floor(d/L + 0.5) is 0 whatever the rounding. (elastic_lanes.cpp does the same.)
   Vec3 min_image(Vec3 d) const {
-    if (!(std::abs(d.y()) < 0.25 * L.y())) {
-      const double ky = std::floor(d.y() * (1.0 / L.y()) + 0.5);
-      d.y() -= ky * L.y();
-      d.x() -= ky * step;
-    }
-    if (!(std::abs(d.x()) < 0.25 * L.x())) d.x() -= std::floor(d.x() * (1.0 / L.x()) + 0.5) * L.x();
-    if (!(std::abs(d.z()) < 0.25 * L.z())) d.z() -= std::floor(d.z() * (1.0 / L.z()) + 0.5) * L.z();
+    nearest_image(d.x(), d.y(), d.z(), L.x(), L.y(), L.z(), step);
     return d;
   }
 
@@ -49,5 +59,22 @@ struct CellGeom {
 inline Vec3 affine_velocity(const double* rate, const Vec3& d) {
   return {rate[0] * d.x() + 2.0 * rate[3] * d.y(), rate[1] * d.y(), rate[2] * d.z()};
 }
+
+// The relative velocity of a contact's points, v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n,
+// from dv = v_b − v_a, the separation d, u = R_b ω_b + R_a ω_a and the normal n; the affine field ė·d
+// for rates ed11 ed22 ed33 and r12x2 = 2·ed12 (v_x = 2·ed12·y).
+struct RelativeVelocity {
+  double x, y, z;
+  RelativeVelocity(double r11, double r22, double r33, double r12x2, double dvx, double dvy, double dvz, double dx,
+                   double dy, double dz, double ux, double uy, double uz, double nx, double ny, double nz)
+      : x((dvx + (r11 * dx + r12x2 * dy)) - (uy * nz - uz * ny)),
+        y((dvy + r22 * dy) - (uz * nx - ux * nz)),
+        z((dvz + r33 * dz) - (ux * ny - uy * nx)) {}
+  // rate: ed11 ed22 ed33 ed12 (EngineState::applied_rate)
+  RelativeVelocity(const double* rate, const Vec3& dv, const Vec3& d, const Vec3& u, const Vec3& n)
+      : RelativeVelocity(rate[0], rate[1], rate[2], 2.0 * rate[3], dv.x(), dv.y(), dv.z(), d.x(), d.y(), d.z(), u.x(),
+                         u.y(), u.z(), n.x(), n.y(), n.z()) {}
+  Vec3 vec() const { return {x, y, z}; }
+};
 
 }  // namespace asbal::dem

@@ -16,6 +16,11 @@ class AsbalLaw final : public ContactLaw {
   ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) const override {
     return asbal_update(g, c, dt, s);
   }
+  std::optional<ContactStiffness> complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
+                                                    const ContactState& s, bool sliding,
+                                                    double omega) const override {
+    return asbal_complex_stiffness(g, c, dt, s, sliding, omega);
+  }
 };
 
 }  // namespace
@@ -24,19 +29,43 @@ ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, dou
   return asbal_law<true>(g, c, dt, s);
 }
 
+ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
+                                         const ContactState& s, bool sliding, double omega) noexcept {
+  ContactStiffness k;
+  if (g.gap > c.lmin) return k;
+  const double fn = s.fn_agg + s.fn_bind;
+  const bool carries = fn != 0 || (s.fs_agg + s.fs_bind).squaredNorm() != 0;
+  if (!carries || (!c.binder_tension && !(fn > 0))) return k;  // nothing, or at the no-tension cut
+  const bool exact = c.integration == BinderIntegration::Exact;
+  if (g.gap <= 0 && s.fn_agg > 0) {  // the aggregates push
+    const law::AggregateStiffness a = law::aggregate_stiffness(c, g.ra, g.rb, -g.gap);
+    k.normal += a.normal;
+    k.tangential += a.tangential;
+  }
+  if (c.binder_n.active()) k.normal += law::binder_stiffness(c.binder_n.burgers(), exact, dt, omega);
+  if (c.binder_s.active()) k.tangential += law::binder_stiffness(c.binder_s.burgers(), exact, dt, omega);
+  if (sliding) k.tangential = 0;
+  return k;
+}
+
+law::BinderStep binder_step(const BinderConstants& b, std::optional<BinderIntegration> integration, double dt) {
+  law::BinderStep e;
+  if (!b.active()) return e;
+  e.active = 1;
+  if (!integration || *integration == BinderIntegration::Exact)
+    e.exact = rheology::BurgersPropagator(b.burgers(), dt).step();
+  if (!integration || *integration == BinderIntegration::Asbal1995)
+    e.inc = rheology::asbal1995_increment(b.burgers(), 1.0, dt);
+  return e;
+}
+
 void prepare(PairConstants& c, double dt) {
   c.prepared = PreparedBinder{};
   c.prepared.dt = dt;
   c.prepared.n = c.binder_n;
   c.prepared.s = c.binder_s;
-  if (c.binder_n.active()) {
-    c.prepared.exact_n.emplace(c.binder_n.burgers(), dt);
-    c.prepared.inc1995_n = rheology::asbal1995_increment(c.binder_n.burgers(), 1.0, dt);
-  }
-  if (c.binder_s.active()) {
-    c.prepared.exact_s.emplace(c.binder_s.burgers(), dt);
-    c.prepared.inc1995_s = rheology::asbal1995_increment(c.binder_s.burgers(), 1.0, dt);
-  }
+  c.prepared.step_n = binder_step(c.binder_n, std::nullopt, dt);
+  c.prepared.step_s = binder_step(c.binder_s, std::nullopt, dt);
 }
 
 BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area, double lmin, bool shear) {

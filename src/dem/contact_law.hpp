@@ -21,12 +21,14 @@
 // Cm, Ck in F·time/length; cohesions in F/length²; friction coefficients dimensionless.
 #pragma once
 
+#include <complex>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/contact_areas.hpp"
+#include "dem/law/binder_element.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -67,9 +69,8 @@ struct HertzConstants {
 // the same numbers on the fly (identical results, only slower).
 struct PreparedBinder {
   double dt = -1;
-  BinderConstants n, s;                                   // the constants it was prepared for
-  std::optional<rheology::BurgersPropagator> exact_n, exact_s;
-  double inc1995_n = 0, inc1995_s = 0;                    // asbal1995_increment per unit rate
+  BinderConstants n, s;      // the constants it was prepared for
+  law::BinderStep step_n, step_s;  // both integrations' steps
 };
 
 struct PairConstants {
@@ -83,6 +84,10 @@ struct PairConstants {
   BinderIntegration integration = BinderIntegration::Exact;
   PreparedBinder prepared;          // optional cache, filled by prepare()
 };
+
+// One direction's binder step over dt (inactive constants: an absent element); `integration` picks
+// which of the two steps is filled (both when it is empty).
+law::BinderStep binder_step(const BinderConstants& b, std::optional<BinderIntegration> integration, double dt);
 
 // Precompute the binder steps of `c` for time step dt (call again when dt or the constants change;
 // stale caches are detected and ignored). Not thread-safe on the same `c`; call it before the loop.
@@ -122,6 +127,13 @@ struct ContactResult {
   bool carries_force() const { return type != ContactType::None && (fn != 0 || fs.squaredNorm() != 0); }
 };
 
+// How a contact responds to a small harmonic relative motion about its current state, at angular
+// frequency ω (radians per time unit): force over displacement, complex (real: storage, imaginary:
+// loss), normal (along n) and tangential (each direction in the tangent plane alike).
+struct ContactStiffness {
+  std::complex<double> normal = 0, tangential = 0;
+};
+
 class ContactLaw {
  public:
   virtual ~ContactLaw() = default;
@@ -130,10 +142,24 @@ class ContactLaw {
   // no exceptions. On type None the state is cleared (the engine deletes the contact).
   virtual ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt,
                                ContactState& s) const = 0;
+  // The contact's complex stiffness at ω about state s as update() left it (sliding: as update()
+  // ruled; dt: the step, for laws whose response depends on it). Empty: the law does not say.
+  virtual std::optional<ContactStiffness> complex_stiffness(const ContactGeometry& g, const PairConstants& c,
+                                                            double dt, const ContactState& s, bool sliding,
+                                                            double omega) const {
+    (void)g, (void)c, (void)dt, (void)s, (void)sliding, (void)omega;
+    return std::nullopt;
+  }
 };
 
 // The "asbal" law as a plain function, for an engine that wants to call it without the virtual.
 ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept;
+// Its complex stiffness: none out of range (L > Lmin) or for a contact that carries nothing or is at
+// the no-tension cut (total normal force ≤ 0 without binder tension); else, normal: the aggregate
+// spring's tangent stiffness (Type I) plus the binder's E*(ω); tangential: the same in shear, zero
+// while sliding.
+ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
+                                         const ContactState& s, bool sliding, double omega) noexcept;
 
 // Contact laws registered by name ("asbal": the ASBAL compound law of model.md §4).
 // Throws std::invalid_argument naming the known laws for an unknown name.

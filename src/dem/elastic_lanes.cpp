@@ -7,48 +7,20 @@
 #include <cmath>
 #include <cstring>
 
+#include "dem/cell.hpp"
 #include "dem/contact_detection.hpp"
+#include "dem/law/aggregate_spring.hpp"
+#include "dem/law/binder_element.hpp"
+#include "dem/law/mohr_coulomb.hpp"
+#include "dem/law/no_tension.hpp"
+#include "dem/law/pair_forces.hpp"
+#include "dem/law/stiffness_damping.hpp"
+#include "dem/law/turn.hpp"
 #include "dem/pair_store.hpp"
 
 namespace asbal::dem {
 
 namespace {
-
-// One vector of the history turned from the old normal o to n (NormalRotation, not flipped):
-// s = o + n, inv1 = 1/(1 + o·n).
-struct Turn {
-  double inv1, sx, sy, sz, nx, ny, nz;
-  void apply(double& x, double& y, double& z) const {
-    const double kd = (x * sx + y * sy + z * sz) * inv1;
-    const double rx = x - kd * sx, ry = y - kd * sy, rz = z - kd * sz;
-    const double rd = rx * nx + ry * ny + rz * nz;
-    x = rx - rd * nx;
-    y = ry - rd * ny;
-    z = rz - rd * nz;
-  }
-};
-
-inline double nonzero(double x, double y, double z) {
-  return (x != 0 ? 1.0 : 0.0) + (y != 0 ? 1.0 : 0.0) + (z != 0 ? 1.0 : 0.0);
-}
-
-// The binder element of one direction driven by minus the relative velocity v (binder_normal,
-// binder_shear): stress f and Kelvin displacement k.
-template <LaneBinder B>
-inline void binder_step(const LaneBinderStep& e, double v, double& f, double& k) {
-  double nf = 0, nk = 0;
-  if constexpr (B == LaneBinder::Exact) {
-    const double rate = -v;
-    const double ds = f - rate * e.s_ss, dk = k - rate * e.k_ss;
-    nf = rate * e.s_ss + e.phi[0] * ds + e.phi[1] * dk;
-    nk = rate * e.k_ss + e.phi[2] * ds + e.phi[3] * dk;
-  } else {
-    nf = f - e.inc * v;
-    nk = k;
-  }
-  f = e.active != 0 ? nf : 0.0;
-  k = e.active != 0 ? nk : 0.0;
-}
 
 // The law's second pass over a run; Kept: some lane of it is to be redone (its history is then
 // left as it was, for the redo), known from the first pass.
@@ -56,6 +28,7 @@ template <LaneBinder B, bool Cohesive, bool Kept>
 __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, double limit, int k0, int n,
                                                     ElasticLaneOutput& out) {
   constexpr bool binder = B != LaneBinder::None;
+  constexpr bool exact = B == LaneBinder::Exact;
   double* FN = in.fn + k0;
   double* FX = in.fsx + k0;
   double* FY = in.fsy + k0;
@@ -71,10 +44,10 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   double* KX = binder ? in.bkx + k0 : nullptr;
   double* KY = binder ? in.bky + k0 : nullptr;
   double* KZ = binder ? in.bkz + k0 : nullptr;
-  const LaneBinderStep bn = in.normal, bs = in.shear;
-  const double kn = in.kn, ks_dt = in.ks_dt, mu1 = in.mu_typeI, mu2 = in.mu_typeII, lmin = in.lmin, dt = in.dt;
-  const double bkn = in.beta_kn, bks = in.beta_ks;
-  const double coh_p = in.coh_p, coh_a = in.coh_a;
+  const law::BinderStep bn = in.normal, bs = in.shear;
+  const double kn = in.kn, ks_dt = in.ks_dt, lmin = in.lmin, dt = in.dt;
+  const law::Friction friction{in.mu_typeI, in.mu_typeII, in.coh_p, in.coh_a};
+  const law::DampingGains gains{in.beta_kn, in.beta_ks};
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
   double trouble = 0;
@@ -85,22 +58,18 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     const double dist = out.dist[i], vn = out.vn[i];
     const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
     const double ra = out.ra[i], rb = out.rb[i];
-    const double rsum = ra + rb;
-    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
-    const double gap = dist - rsum;
+    const double inr = within_contact_range(dist, ra, rb, lmin) ? 1.0 : 0.0;
+    const double gap = dist - (ra + rb);
     const double none = gap > lmin ? 1.0 : 0.0, typeI = gap <= 0 ? 1.0 : 0.0;
 
-    // the stored shear force turned with the normal (NormalRotation)
+    // the stored shear force turned with the normal
     const double last = out.last[i];
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
     const double sx = FX[i], sy = FY[i], sz = FZ[i];
-    const double c = ox * nx + oy * ny + oz * nz;
-    const double inv1 = 1 / (1 + c);
-    const Turn turning{inv1, ox + nx, oy + ny, oz + nz, nx, ny, nz};
+    const law::Turn turning(ox, oy, oz, nx, ny, nz);
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
-    const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
-    const bool turn = moved > 0;
+    const bool turn = last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz);
     const bool kept = Kept && out.redo[i] != 0;  // a redone pair's history stays as it was, for the redo
     const double fn0 = FN[i];
     double fx = turn ? rx : sx;
@@ -129,11 +98,11 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     }
 
     // Type I: the linear springs (Type II and None: no aggregate force)
-    double fn = last == 2 ? fn0 - kn * vn * dt : kn * (-gap);
-    fx -= ks_dt * tx;
-    fy -= ks_dt * ty;
-    fz -= ks_dt * tz;
-    const bool keep = (fn < 0 ? 0.0 : typeI) != 0;
+    double fn = law::linear_normal(fn0, last == 2, kn, vn, dt, gap);
+    fx = law::shear_increment(fx, ks_dt, tx);
+    fy = law::shear_increment(fy, ks_dt, ty);
+    fz = law::shear_increment(fz, ks_dt, tz);
+    const bool keep = (law::aggregate_cut(fn) ? 0.0 : typeI) != 0;
     fn = keep ? fn : 0.0;
     fx = keep ? fx : 0.0;
     fy = keep ? fy : 0.0;
@@ -142,12 +111,12 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     // the binder in Type I and II (none: a fresh history, zero), then no tension
     double ft = fn, sx1 = fx, sy1 = fy, sz1 = fz;  // total normal and shear force
     if constexpr (binder) {
-      binder_step<B>(bn, vn, gn, gu);
-      binder_step<B>(bs, tx, gx, hx);
-      binder_step<B>(bs, ty, gy, hy);
-      binder_step<B>(bs, tz, gz, hz);
+      law::binder_advance<exact>(bn, vn, gn, gu);
+      law::binder_advance<exact>(bs, tx, gx, hx);
+      law::binder_advance<exact>(bs, ty, gy, hy);
+      law::binder_advance<exact>(bs, tz, gz, hz);
       ft = fn + gn;
-      const bool clear = (none != 0 ? 1.0 : (ft < 0 ? no_tension : 0.0)) != 0;
+      const bool clear = (none != 0 ? 1.0 : (law::tension_cut(ft, no_tension) ? 1.0 : 0.0)) != 0;
       fn = clear ? 0.0 : fn;
       fx = clear ? 0.0 : fx;
       fy = clear ? 0.0 : fy;
@@ -166,28 +135,22 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       sz1 = fz + gz;
     }
 
-    // Mohr–Coulomb
-    double fs_max = typeI != 0 ? mu1 * ft : mu2 * ft;
-    if constexpr (Cohesive) {  // (without cohesion both sums below leave fs_max as it is)
-      fs_max = typeI * coh_p != 0 ? fs_max + coh_p * dry_area(ra, rb, dist) : fs_max;
-      fs_max = coh_a * rsum != 0 ? fs_max + coh_a * binder_area(ra, rb, lmin) : fs_max;  // (a lane condition)
-    }
-    const double f2 = sx1 * sx1 + sy1 * sy1 + sz1 * sz1;
-    const bool nopos = !(fs_max > 0);
-    const bool scale = (nopos ? 0.0 : (f2 > fs_max * fs_max ? 1.0 : 0.0)) != 0;
-    const double loaded = (ft != 0 ? 1.0 : 0.0) + (f2 > 0 ? 1.0 : 0.0);
-    const double sliding = nopos ? (loaded > 0 ? 8.0 : 0.0) : (scale ? 8.0 : 0.0);
-    const double ratio = fs_max / std::sqrt(f2);
-    fx = nopos ? 0.0 : (scale ? fx * ratio : fx);
-    fy = nopos ? 0.0 : (scale ? fy * ratio : fy);
-    fz = nopos ? 0.0 : (scale ? fz * ratio : fz);
+    // Mohr–Coulomb (without cohesion the areas are left out: both sums would leave the limit as it is)
+    const law::Slip slip{law::shear_limit<Cohesive>(friction, typeI, ft, ra, rb, dist, lmin),
+                         sx1 * sx1 + sy1 * sy1 + sz1 * sz1};
+    const bool drop = slip.drop(), scale = slip.scale();
+    const double sliding = slip.sliding(ft) ? 8.0 : 0.0;
+    const double ratio = slip.ratio();
+    fx = slip.slid(fx, ratio);
+    fy = slip.slid(fy, ratio);
+    fz = slip.slid(fz, ratio);
     if constexpr (binder) {
-      gx = nopos ? 0.0 : (scale ? gx * ratio : gx);
-      gy = nopos ? 0.0 : (scale ? gy * ratio : gy);
-      gz = nopos ? 0.0 : (scale ? gz * ratio : gz);
-      sx1 = nopos ? 0.0 : (scale ? fx + gx : sx1);
-      sy1 = nopos ? 0.0 : (scale ? fy + gy : sy1);
-      sz1 = nopos ? 0.0 : (scale ? fz + gz : sz1);
+      gx = slip.slid(gx, ratio);
+      gy = slip.slid(gy, ratio);
+      gz = slip.slid(gz, ratio);
+      sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
+      sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
+      sz1 = drop ? 0.0 : (scale ? fz + gz : sz1);
       BF[i] = kept ? bf0 : gn;
       BU[i] = kept ? bu0 : gu;
       BX[i] = kept ? gx0 : gx;
@@ -213,29 +176,23 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     out.flag[i] = inr != 0 ? 4.0 + type + sliding : 0.0;
 
     // forces, stiffness damping (Type I) and moments
-    const bool damped = damp * typeI != 0;
-    const double dx1 = bks * tx, dy1 = bks * ty, dz1 = bks * tz;
-    const double bv = bkn * vn;
-    const double ex = bv * nx + dx1, ey = bv * ny + dy1, ez = bv * nz + dz1;
-    const double bx = ft * nx + sx1, by = ft * ny + sy1, bz = ft * nz + sz1;
-    const double fbx = damped ? bx + ex : bx, fby = damped ? by + ey : by, fbz = damped ? bz + ez : bz;
-    const double mx = damped ? sx1 + dx1 : sx1, my = damped ? sy1 + dy1 : sy1, mz = damped ? sz1 + dz1 : sz1;
-    const double cx = my * nz - mz * ny, cy = mz * nx - mx * nz, cz = mx * ny - my * nx;
-    out.fb[0][i] = fbx;
-    out.fb[1][i] = fby;
-    out.fb[2][i] = fbz;
-    out.extra[0][i] = ex;
-    out.extra[1][i] = ey;
-    out.extra[2][i] = ez;
-    const double tax = ra * cx, tay = ra * cy, taz = ra * cz;
+    const law::Damping d(gains, vn, nx, ny, nz, tx, ty, tz);
+    const law::PairForce f = law::pair_force(ft, nx, ny, nz, sx1, sy1, sz1, damp * typeI != 0, d);
+    out.fb[0][i] = f.fbx;
+    out.fb[1][i] = f.fby;
+    out.fb[2][i] = f.fbz;
+    out.extra[0][i] = d.ex;
+    out.extra[1][i] = d.ey;
+    out.extra[2][i] = d.ez;
+    const double tax = ra * f.cx, tay = ra * f.cy, taz = ra * f.cz;
     out.ta[0][i] = tax;
     out.ta[1][i] = tay;
     out.ta[2][i] = taz;
-    out.tb[0][i] = rb * cx;
-    out.tb[1][i] = rb * cy;
-    out.tb[2][i] = rb * cz;
+    out.tb[0][i] = rb * f.cx;
+    out.tb[1][i] = rb * f.cy;
+    out.tb[2][i] = rb * f.cz;
     const double overlap = -gap > limit * std::min(ra, rb) ? 1.0 : 0.0;
-    const double check = fbx + fby + fbz + tax + tay + taz;
+    const double check = f.fbx + f.fby + f.fbz + tax + tay + taz;
     out.overlap[i] = overlap;
     out.check[i] = check;
     trouble = std::max(trouble, inr * (overlap + (std::isfinite(check) ? 0.0 : 1.0)));
@@ -250,7 +207,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   const double* NY = in.ny + k0;
   const double* NZ = in.nz + k0;
   const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, step = in.step;
-  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly, iLz = 1.0 / Lz;
+  const double r0 = in.rate0, r1 = in.rate1, r2 = in.rate2, r3x2 = in.rate3x2;
   const double lmin = in.lmin;
   double any_redo = 0;
 
@@ -258,38 +215,27 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   // more lanes are in flight at once.
 #pragma omp simd reduction(max : any_redo)
   for (int i = 0; i < n; ++i) {
-    // nearest image (CellGeom::min_image)
     double dx = out.d[0][i], dy = out.d[1][i], dz = out.d[2][i];
-    const double ky = !(std::abs(dy) < 0.25 * Ly) ? std::floor(dy * iLy + 0.5) : 0.0;
-    dy -= ky * Ly;
-    dx -= ky * step;
-    const double kx = !(std::abs(dx) < 0.25 * Lx) ? std::floor(dx * iLx + 0.5) : 0.0;
-    dx -= kx * Lx;
-    const double kz = !(std::abs(dz) < 0.25 * Lz) ? std::floor(dz * iLz + 0.5) : 0.0;
-    dz -= kz * Lz;
+    nearest_image(dx, dy, dz, Lx, Ly, Lz, step);
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-
-    // v_rel = (v_b − v_a) + ė·d − (R_b ω_b + R_a ω_a) × n
-    const double ux = out.u[0][i], uy = out.u[1][i], uz = out.u[2][i];
-    const double vx = (out.dv[0][i] + (in.rate0 * dx + in.rate3x2 * dy)) - (uy * nz - uz * ny);
-    const double vy = (out.dv[1][i] + in.rate1 * dy) - (uz * nx - ux * nz);
-    const double vz = (out.dv[2][i] + in.rate2 * dz) - (ux * ny - uy * nx);
-    const double vn = vx * nx + vy * ny + vz * nz;
+    const RelativeVelocity v(r0, r1, r2, r3x2, out.dv[0][i], out.dv[1][i], out.dv[2][i], dx, dy, dz, out.u[0][i],
+                             out.u[1][i], out.u[2][i], nx, ny, nz);
+    const double vn = v.x * nx + v.y * ny + v.z * nz;
     out.n[0][i] = nx, out.n[1][i] = ny, out.n[2][i] = nz;
     out.dist[i] = dist;
     out.vn[i] = vn;
-    out.vt[0][i] = vx - vn * nx, out.vt[1][i] = vy - vn * ny, out.vt[2][i] = vz - vn * nz;
+    out.vt[0][i] = v.x - vn * nx, out.vt[1][i] = v.y - vn * ny, out.vt[2][i] = v.z - vn * nz;
 
-    // a normal reversed within one step has no unique rotation: the caller redoes the pair
+    // a normal reversed within one step has no unique turn: the caller redoes the pair
     const double ra = out.ra[i], rb = out.rb[i], last = out.last[i];
-    const double inr = dist - (ra + rb) <= lmin + kGapTolerance * (ra + rb) ? 1.0 : 0.0;
+    const double inr = within_contact_range(dist, ra, rb, lmin) ? 1.0 : 0.0;
     const double none = dist - (ra + rb) > lmin ? 1.0 : 0.0;
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
-    const double flipped = 1 + (ox * nx + oy * ny + oz * nz) < 1e-12 ? 1.0 : 0.0;
-    const double moved = (last != 0 ? nonzero(ox - nx, oy - ny, oz - nz) : 0.0);
-    const double redo = moved > 0 ? inr * (1 - none) * flipped : 0.0;
+    const double flipped = law::Turn::flipped(ox, oy, oz, nx, ny, nz) ? 1.0 : 0.0;
+    const bool moved = last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz);
+    const double redo = moved ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
     any_redo = std::max(any_redo, redo);
   }

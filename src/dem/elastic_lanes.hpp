@@ -1,12 +1,14 @@
-// The contact law over a run of consecutive listed pairs at once, written lane by lane for the
-// vector units: geometry, classification, the stored shear forces' rotation, the linear springs,
-// the Burgers binder (exact or asbal1995), no tension, Mohr–Coulomb and stiffness damping, exactly
-// as asbal_forces and the pair loop of forces.cpp do them, with every branch taken as a selection.
+// The contact law over a run of consecutive listed pairs at once, lane by lane for the vector units:
+// geometry, classification, the stored shear forces' turn, the linear springs, the Burgers binder
+// (exact or asbal1995), no tension, Mohr–Coulomb and stiffness damping, built from the same pieces
+// (law/) as asbal_forces and the pair loop of forces.cpp, with every branch taken as a selection.
 // For engines whose pair types present share one set of constants without Hertz. The sums to
 // particles and stress, which need the pairs in order, are left to the caller.
 #pragma once
 
 #include <cstdint>
+
+#include "dem/law/binder_element.hpp"
 
 // Clones of a vector loop for the widest units the processor has (files built with
 // -ffp-contract=off, src/CMakeLists.txt, so that every clone rounds alike).
@@ -22,11 +24,6 @@ inline constexpr int kLanes = 64;  // pairs per run
 
 enum class LaneBinder { None, Exact, Asbal1995 };
 
-struct LaneBinderStep {  // one direction of the binder (BurgersPropagator or the 1995 increment)
-  double active = 0;     // 1 when the binder acts in this direction
-  double phi[4] = {}, s_ss = 0, k_ss = 0;  // exact step: BurgersPropagator's coefficients
-  double inc = 0;                          // asbal1995: increment per unit rate
-};
 
 struct ElasticLaneInput {
   // the aggregate history of each pair, read and updated
@@ -40,7 +37,7 @@ struct ElasticLaneInput {
   double beta_kn, beta_ks;                       // −β·kn, −β·ks (0 without stiffness damping)
   bool damp;
   bool tension;                                  // PairConstants::binder_tension
-  LaneBinderStep normal, shear;
+  law::BinderStep normal, shear;
 };
 
 struct ElasticLaneOutput {

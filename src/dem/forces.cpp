@@ -57,7 +57,6 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
   for (int a = lo; a < hi; ++a) {
     if (signals && a == tp.early) deferred.early_rows_done();
     if (a == tp.tail_from && t > 0) deferred.wait_early_rows();
-    sums.begin(a);
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
     const double ra = rad[a];
     const int sa = surf[a], za = size[a];
@@ -77,8 +76,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       geo.normal = d * inv;
       geo.gap = geo.distance - rsum;
       const Vec3& n = geo.normal;
-      // v_rel = (v_b + ė·d − ω_b × R_b n) − (v_a + ω_a × R_a n)
-      const Vec3 vrel = (vel[b] - va) + affine_velocity(rate, d) - (geo.rb * spin[b] + ra * wa).cross(n);
+      const Vec3 vrel = RelativeVelocity(rate, vel[b] - va, d, geo.rb * spin[b] + ra * wa, n).vec();
       const double vn = dot3(vrel, n);
       const Vec3 vt = vrel - vn * n;
       const PairConstants& pc = constants[pair_index(sa, surf[b], za, size[b])];
@@ -113,9 +111,9 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlapping(k, geo.gap);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
-      sums.add(b, fb, tqa, tqb, rsum * n);
+      sums.add(k >= tp.own_from && k < tp.own_to, a, b, fb.x(), fb.y(), fb.z(), tqa.data(), tqb.data(), rsum, n.x(),
+               n.y(), n.z());
     }
-    sums.end();
   }
   if (signals && hi <= tp.early) deferred.early_rows_done();
   sums.finish();

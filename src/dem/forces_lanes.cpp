@@ -13,24 +13,6 @@
 
 namespace asbal::dem {
 
-namespace {
-
-LaneBinderStep lane_step(const BinderConstants& b, const std::optional<rheology::BurgersPropagator>& exact,
-                         double inc) {
-  LaneBinderStep e;
-  if (!b.active()) return e;
-  e.active = 1;
-  e.inc = inc;
-  if (exact) {
-    std::copy(exact->phi(), exact->phi() + 4, e.phi);
-    e.s_ss = exact->steady_stress();
-    e.k_ss = exact->steady_kelvin();
-  }
-  return e;
-}
-
-}  // namespace
-
 void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
@@ -78,8 +60,8 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     in.bkx = w.ukx.data();
     in.bky = w.uky.data();
     in.bkz = w.ukz.data();
-    in.normal = lane_step(pc.binder_n, pc.prepared.exact_n, pc.prepared.inc1995_n);
-    in.shear = lane_step(pc.binder_s, pc.prepared.exact_s, pc.prepared.inc1995_s);
+    in.normal = pc.prepared.step_n;  // (lane_pair is prepared for this dt)
+    in.shear = pc.prepared.step_s;
   }
   const auto kernel = !binder ? elastic_lanes : exact ? exact_binder_lanes : asbal1995_binder_lanes;
   const bool keep_damping = in.damp && record;
@@ -101,7 +83,7 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     geo.normal = d * (1.0 / geo.distance);
     geo.gap = geo.distance - (geo.ra + geo.rb);
     const Vec3& n = geo.normal;
-    const Vec3 vrel = (p.vel[b] - p.vel[a]) + affine_velocity(rate, d) - (geo.rb * p.spin[b] + geo.ra * p.spin[a]).cross(n);
+    const Vec3 vrel = RelativeVelocity(rate, p.vel[b] - p.vel[a], d, geo.rb * p.spin[b] + geo.ra * p.spin[a], n).vec();
     const double vn = dot3(vrel, n);
     const Vec3 vt = vrel - vn * n;
     ContactState cs = st.state(k);
@@ -122,21 +104,9 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
 
-  // The sums as PairSums does them (the stress in locals).
-  double* force = p.force.data()->data();
-  double* torque = p.torque.data()->data();
-  const int* bfirst = st.bfirst.data();
+  PairSums sums(p, st, range_pairs[t], deferred, t, stress_due ? stress_parts.data() : nullptr);
   const ThreadPairs& own = range_pairs[t];
   const int k_lo = st.first[lo], k_hi = st.first[hi];
-  int block = -1;
-  double sxx[3] = {}, syy[3] = {}, szz[3] = {};  // rows of the block's stress sum
-  const auto store_stress = [&] {
-    std::array<double, 9>& part = stress_parts[block];
-    for (int j = 0; j < 3; ++j) {
-      part[j] = sxx[j], part[3 + j] = syy[j], part[6 + j] = szz[j];
-      sxx[j] = syy[j] = szz[j] = 0;
-    }
-  };
 
   // thread 0 signals before its first run past row `early`; the others wait before the first run
   // with a pair of row tail_from (thread_pairs.hpp)
@@ -179,41 +149,14 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     // A pair out of range has forces and moments of exactly zero (no aggregate, binder or damping
     // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
     for (int i = 0; i < n; ++i) {
-      const int k = k0 + i;
-      const long a = pa[k];
-      const double fbx = out.fb[0][i], fby = out.fb[1][i], fbz = out.fb[2][i];
-      if (stress_due) {
-        if (a / kBlock != block) {
-          if (block >= 0) store_stress();
-          block = static_cast<int>(a / kBlock);
-        }
-        const double rsum = out.ra[i] + out.rb[i];  // the arm (Ra + Rb) n
-        const double arm[3] = {rsum * out.n[0][i], rsum * out.n[1][i], rsum * out.n[2][i]};
-        for (int j = 0; j < 3; ++j) {
-          sxx[j] += fbx * arm[j];
-          syy[j] += fby * arm[j];
-          szz[j] += fbz * arm[j];
-        }
-      }
-      // a's sum: its contributions as b came first (from pairs of lower a), then its own in order
-      if (all_own || own.begun_here(static_cast<int>(a), bfirst)) {
-        force[3 * a] -= fbx, force[3 * a + 1] -= fby, force[3 * a + 2] -= fbz;
-        torque[3 * a] += out.ta[0][i], torque[3 * a + 1] += out.ta[1][i], torque[3 * a + 2] += out.ta[2][i];
-      } else {
-        deferred.push(t, {static_cast<int>(a), -Vec3(fbx, fby, fbz), Vec3(out.ta[0][i], out.ta[1][i], out.ta[2][i])});
-      }
-      const long b = pb[k];
-      if (all_own || own.begun_here(static_cast<int>(b), bfirst)) {
-        force[3 * b] += fbx, force[3 * b + 1] += fby, force[3 * b + 2] += fbz;
-        torque[3 * b] += out.tb[0][i], torque[3 * b + 1] += out.tb[1][i], torque[3 * b + 2] += out.tb[2][i];
-      } else {
-        deferred.push(t, {static_cast<int>(b), Vec3(fbx, fby, fbz), Vec3(out.tb[0][i], out.tb[1][i], out.tb[2][i])});
-      }
+      const double ta[3] = {out.ta[0][i], out.ta[1][i], out.ta[2][i]}, tb[3] = {out.tb[0][i], out.tb[1][i], out.tb[2][i]};
+      sums.add(all_own, pa[k0 + i], pb[k0 + i], out.fb[0][i], out.fb[1][i], out.fb[2][i], ta, tb, out.ra[i] + out.rb[i],
+               out.n[0][i], out.n[1][i], out.n[2][i]);
     }
   }
   if (signal_at != INT_MAX) deferred.early_rows_done();
   if (wait_at != INT_MAX) deferred.wait_early_rows();  // (a tail without pairs of its own: before its motion)
-  if (stress_due && block >= 0) store_stress();
+  sums.finish();
 }
 
 }  // namespace asbal::dem

@@ -117,12 +117,12 @@ BurgersPropagator::BurgersPropagator(const Burgers& b, double dt) {
   const Roots r = roots(b);
   const Decay k = decay(r, dt);
   const double x = b.E1 / b.eta1, y = b.E1 / b.eta2, z = b.E2 / b.eta2;
-  phi_[0] = k.e2 + k.D * (r.r2 - x - y);
-  phi_[1] = k.D * y * b.E2;
-  phi_[2] = k.D / b.eta2;
-  phi_[3] = k.e2 + k.D * (r.r2 - z);
-  s_ss_ = b.eta1;
-  k_ss_ = b.eta1 / b.E2;
+  step_.phi[0] = k.e2 + k.D * (r.r2 - x - y);
+  step_.phi[1] = k.D * y * b.E2;
+  step_.phi[2] = k.D / b.eta2;
+  step_.phi[3] = k.e2 + k.D * (r.r2 - z);
+  step_.s_ss = b.eta1;
+  step_.k_ss = b.eta1 / b.E2;
 }
 
 void advance(const Burgers& b, BurgersState& s, double rate, double dt) { BurgersPropagator(b, dt).advance(s, rate); }

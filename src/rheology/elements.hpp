@@ -78,23 +78,31 @@ double stress_rate(const Burgers& b, const BurgersState& s, double rate);
 // closed form / matrix exponential; unconditionally stable; any dt).
 void advance(const Burgers& b, BurgersState& s, double rate, double dt);
 
+// The exact step's coefficients over one dt: (σ, εk) ← rate·(σ∞, εk∞) + e^(A dt)·((σ, εk) − rate·(σ∞, εk∞)).
+// The one Burgers step: BurgersPropagator applies it, and so does code that steps many elements at once
+// (the DEM's vector pair loop). Default: the step of an element that keeps its state (identity).
+struct BurgersStep {
+  double phi[4] = {1, 0, 0, 1};  // e^(A dt), row-major
+  double s_ss = 0, k_ss = 0;     // steady state per unit rate: σ = η1, εk = η1/E2
+  void apply(double rate, double& stress, double& kelvin) const {
+    const double ds = stress - rate * s_ss, dk = kelvin - rate * k_ss;
+    stress = rate * s_ss + phi[0] * ds + phi[1] * dk;
+    kelvin = rate * k_ss + phi[2] * ds + phi[3] * dk;
+  }
+};
+
 // The same step with the matrix exponential computed once, for many elements sharing (b, dt).
 class BurgersPropagator {
  public:
   BurgersPropagator(const Burgers& b, double dt);
-  void advance(BurgersState& s, double rate) const {
-    const double ds = s.stress - rate * s_ss_, dk = s.kelvin_strain - rate * k_ss_;
-    s.stress = rate * s_ss_ + phi_[0] * ds + phi_[1] * dk;
-    s.kelvin_strain = rate * k_ss_ + phi_[2] * ds + phi_[3] * dk;
-  }
-  // The step's coefficients, for code that applies it to many elements at once.
-  const double* phi() const { return phi_; }
-  double steady_stress() const { return s_ss_; }
-  double steady_kelvin() const { return k_ss_; }
+  void advance(BurgersState& s, double rate) const { step_.apply(rate, s.stress, s.kelvin_strain); }
+  const BurgersStep& step() const { return step_; }
+  const double* phi() const { return step_.phi; }
+  double steady_stress() const { return step_.s_ss; }
+  double steady_kelvin() const { return step_.k_ss; }
 
  private:
-  double phi_[4];             // e^(A dt), row-major
-  double s_ss_, k_ss_;        // steady state per unit rate: σ = η1, εk = η1/E2
+  BurgersStep step_;
 };
 
 // The zero-state increment of the 1995 ASFORD code (model.md §4.2 item 2): α + β e^(−r1 dt) + γ e^(−r2 dt)

@@ -1,0 +1,45 @@
+// Mohr–Coulomb at a contact: the limit of the shear force, from friction and cohesion times the
+// Appendix A areas (a Type I contact: aggregate and binder friction, dry cohesion on A_pp; every
+// contact: binder cohesion on A_pap), and the slip that scales the aggregate and binder shear forces
+// by the same factor (an instantaneous slip in series with both; the Kelvin displacements, behind
+// their dashpots, are kept).
+#pragma once
+
+#include <cmath>
+
+#include "dem/contact_areas.hpp"
+
+namespace asbal::dem::law {
+
+struct Friction {
+  double mu_type_i = 0, mu_type_ii = 0;  // mu_p + mu_a, mu_a
+  double coh_p = 0, coh_a = 0;           // stress: × dry_area, × binder_area
+};
+
+// |Fs|max for a contact of total normal force fn (type_i 1 for Type I, else 0); Cohesive = false
+// leaves the areas out (exact when both cohesions are zero).
+template <bool Cohesive = true>
+inline double shear_limit(const Friction& m, double type_i, double fn, double ra, double rb, double distance,
+                          double lmin) {
+  double f = type_i != 0 ? m.mu_type_i * fn : m.mu_type_ii * fn;
+  if constexpr (Cohesive) {
+    f = type_i * m.coh_p != 0 ? f + m.coh_p * dry_area(ra, rb, distance) : f;
+    f = m.coh_a * (ra + rb) != 0 ? f + m.coh_a * binder_area(ra, rb, lmin) : f;
+  }
+  return f;
+}
+
+// The slip of shear force fs (f2 = |fs|²) against the limit: no limit (fs_max ≤ 0) drops the shear
+// forces; beyond it they are scaled by ratio().
+struct Slip {
+  double fs_max, f2;
+  bool drop() const { return !(fs_max > 0); }
+  bool scale() const { return !drop() && f2 > fs_max * fs_max; }
+  double ratio() const { return fs_max / std::sqrt(f2); }
+  // One component of a shear force after the slip (ratio: this->ratio(), evaluated by the caller).
+  double slid(double v, double ratio) const { return drop() ? 0.0 : (scale() ? v * ratio : v); }
+  // The contact is sliding: beyond its limit, or loaded without one.
+  bool sliding(double fn) const { return drop() ? (fn != 0 || f2 > 0) : scale(); }
+};
+
+}  // namespace asbal::dem::law
