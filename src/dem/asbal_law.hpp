@@ -133,17 +133,16 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   Vec3 fs = Binder ? Vec3(s.fs_agg + s.fs_bind) : s.fs_agg;
   const law::Friction friction{c.mu_p + c.mu_a, c.mu_a, c.coh_p, c.coh_a};
   const double type_i = r.type == ContactType::TypeI ? 1.0 : 0.0;
-  const law::Slip slip{law::shear_limit(friction, type_i, r.fn, g.ra, g.rb, g.distance, c.lmin), dot3(fs, fs)};
-  if (slip.drop()) {
-    r.sliding = slip.sliding(r.fn);
+  const law::Slip slip(law::shear_limit(friction, type_i, r.fn, g.ra, g.rb, g.distance, c.lmin), dot3(fs, fs));
+  if (slip.drop != 0) {
+    r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
     fs.setZero();
-  } else if (slip.scale()) {
-    const double ratio = slip.ratio();
-    for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i], ratio);
+  } else if (slip.scale != 0) {
+    for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
-      for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i], ratio);
+      for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
       fs = s.fs_agg + s.fs_bind;
     } else {
       fs = s.fs_agg;

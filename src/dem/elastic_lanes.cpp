@@ -69,7 +69,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     const law::Turn turning(ox, oy, oz, nx, ny, nz);
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
-    const bool turn = last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz);
+    const bool turn = (last != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
     const bool kept = Kept && out.redo[i] != 0;  // a redone pair's history stays as it was, for the redo
     const double fn0 = FN[i];
     double fx = turn ? rx : sx;
@@ -136,18 +136,17 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     }
 
     // Mohr–Coulomb (without cohesion the areas are left out: both sums would leave the limit as it is)
-    const law::Slip slip{law::shear_limit<Cohesive>(friction, typeI, ft, ra, rb, dist, lmin),
-                         sx1 * sx1 + sy1 * sy1 + sz1 * sz1};
-    const bool drop = slip.drop(), scale = slip.scale();
-    const double sliding = slip.sliding(ft) ? 8.0 : 0.0;
-    const double ratio = slip.ratio();
-    fx = slip.slid(fx, ratio);
-    fy = slip.slid(fy, ratio);
-    fz = slip.slid(fz, ratio);
+    const law::Slip slip(law::shear_limit<Cohesive>(friction, typeI, ft, ra, rb, dist, lmin),
+                         sx1 * sx1 + sy1 * sy1 + sz1 * sz1);
+    const bool drop = slip.drop != 0, scale = slip.scale != 0;
+    const double sliding = slip.sliding(ft, kSliding);
+    fx = slip.slid(fx);
+    fy = slip.slid(fy);
+    fz = slip.slid(fz);
     if constexpr (binder) {
-      gx = slip.slid(gx, ratio);
-      gy = slip.slid(gy, ratio);
-      gz = slip.slid(gz, ratio);
+      gx = slip.slid(gx);
+      gy = slip.slid(gy);
+      gz = slip.slid(gz);
       sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = drop ? 0.0 : (scale ? fz + gz : sz1);
@@ -234,7 +233,7 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     const double none = dist - (ra + rb) > lmin ? 1.0 : 0.0;
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
     const double flipped = law::Turn::flipped(ox, oy, oz, nx, ny, nz) ? 1.0 : 0.0;
-    const bool moved = last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz);
+    const bool moved = (last != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
     const double redo = moved ? inr * (1 - none) * flipped : 0.0;
     out.redo[i] = redo;
     any_redo = std::max(any_redo, redo);

@@ -111,8 +111,13 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlapping(k, geo.gap);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
-      sums.add(k >= tp.own_from && k < tp.own_to, a, b, fb.x(), fb.y(), fb.z(), tqa.data(), tqb.data(), rsum, n.x(),
-               n.y(), n.z());
+      const bool own = k >= tp.own_from && k < tp.own_to;
+      if (stress_due)
+        sums.add<true>(own, a, b, fb.x(), fb.y(), fb.z(), tqa.x(), tqa.y(), tqa.z(), tqb.x(), tqb.y(), tqb.z(), rsum, n.x(),
+                       n.y(), n.z());
+      else
+        sums.add<false>(own, a, b, fb.x(), fb.y(), fb.z(), tqa.x(), tqa.y(), tqa.z(), tqb.x(), tqb.y(), tqb.z(), rsum,
+                        n.x(), n.y(), n.z());
     }
   }
   if (signals && hi <= tp.early) deferred.early_rows_done();

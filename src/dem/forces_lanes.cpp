@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
@@ -148,11 +149,16 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
           st.damping[k0 + i] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
     // A pair out of range has forces and moments of exactly zero (no aggregate, binder or damping
     // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
-    for (int i = 0; i < n; ++i) {
-      const double ta[3] = {out.ta[0][i], out.ta[1][i], out.ta[2][i]}, tb[3] = {out.tb[0][i], out.tb[1][i], out.tb[2][i]};
-      sums.add(all_own, pa[k0 + i], pb[k0 + i], out.fb[0][i], out.fb[1][i], out.fb[2][i], ta, tb, out.ra[i] + out.rb[i],
-               out.n[0][i], out.n[1][i], out.n[2][i]);
-    }
+    const auto sum_run = [&](auto stress) {
+      for (int i = 0; i < n; ++i)
+        sums.add<stress()>(all_own, pa[k0 + i], pb[k0 + i], out.fb[0][i], out.fb[1][i], out.fb[2][i], out.ta[0][i],
+                           out.ta[1][i], out.ta[2][i], out.tb[0][i], out.tb[1][i], out.tb[2][i], out.ra[i] + out.rb[i],
+                           out.n[0][i], out.n[1][i], out.n[2][i]);
+    };
+    if (stress_due)
+      sum_run(std::true_type{});
+    else
+      sum_run(std::false_type{});
   }
   if (signal_at != INT_MAX) deferred.early_rows_done();
   if (wait_at != INT_MAX) deferred.wait_early_rows();  // (a tail without pairs of its own: before its motion)

@@ -27,34 +27,34 @@ class PairSums {
 
   // Pair (a, b): force fb on b (−fb on a), moments ta on a and tb on b, stress arm (Ra + Rb) n with
   // n = (nx, ny, nz). own: the caller knows that neither sum is deferred (a pair within
-  // [ThreadPairs::own_from, own_to)).
-  void add(bool own, int a, int b, double fbx, double fby, double fbz, const double* ta, const double* tb,
-           double rsum, double nx, double ny, double nz) {
-    if (stress_) {
+  // [ThreadPairs::own_from, own_to)). Stress: the stress is due (stress ≠ nullptr); a template
+  // argument, so that a pass without it keeps its sums in registers.
+  template <bool Stress>
+  void add(bool own, int a, int b, double fbx, double fby, double fbz, double tax, double tay, double taz, double tbx,
+           double tby, double tbz, double rsum, double nx, double ny, double nz) {
+    if constexpr (Stress) {
       if (a / kBlock != block_) {
         if (block_ >= 0) store_stress();
         block_ = a / kBlock;
       }
-      const double arm[3] = {rsum * nx, rsum * ny, rsum * nz};
-      for (int j = 0; j < 3; ++j) {
-        sum_[j] += fbx * arm[j];
-        sum_[3 + j] += fby * arm[j];
-        sum_[6 + j] += fbz * arm[j];
-      }
+      const double ax = rsum * nx, ay = rsum * ny, az = rsum * nz;
+      s0_ += fbx * ax, s1_ += fbx * ay, s2_ += fbx * az;
+      s3_ += fby * ax, s4_ += fby * ay, s5_ += fby * az;
+      s6_ += fbz * ax, s7_ += fbz * ay, s8_ += fbz * az;
     }
     // a's sum: its contributions as b came first (from pairs of lower a), then its own in order
     const long ia = 3L * a, ib = 3L * b;
     if (own || tp_.begun_here(a, bfirst_)) {
       force_[ia] -= fbx, force_[ia + 1] -= fby, force_[ia + 2] -= fbz;
-      torque_[ia] += ta[0], torque_[ia + 1] += ta[1], torque_[ia + 2] += ta[2];
+      torque_[ia] += tax, torque_[ia + 1] += tay, torque_[ia + 2] += taz;
     } else {
-      later_.push(t_, {a, -Vec3(fbx, fby, fbz), Vec3(ta[0], ta[1], ta[2])});
+      later_.push(t_, {a, -Vec3(fbx, fby, fbz), Vec3(tax, tay, taz)});
     }
     if (own || tp_.begun_here(b, bfirst_)) {
       force_[ib] += fbx, force_[ib + 1] += fby, force_[ib + 2] += fbz;
-      torque_[ib] += tb[0], torque_[ib + 1] += tb[1], torque_[ib + 2] += tb[2];
+      torque_[ib] += tbx, torque_[ib + 1] += tby, torque_[ib + 2] += tbz;
     } else {
-      later_.push(t_, {b, Vec3(fbx, fby, fbz), Vec3(tb[0], tb[1], tb[2])});
+      later_.push(t_, {b, Vec3(fbx, fby, fbz), Vec3(tbx, tby, tbz)});
     }
   }
 
@@ -63,9 +63,10 @@ class PairSums {
   }
 
  private:
+  // (the sums as named scalars, not an array: the compiler keeps them in registers)
   void store_stress() {
-    std::copy(sum_, sum_ + 9, stress_[block_].begin());
-    std::fill(sum_, sum_ + 9, 0.0);
+    stress_[block_] = {s0_, s1_, s2_, s3_, s4_, s5_, s6_, s7_, s8_};
+    s0_ = s1_ = s2_ = s3_ = s4_ = s5_ = s6_ = s7_ = s8_ = 0;
   }
 
   double* force_;
@@ -75,7 +76,7 @@ class PairSums {
   int t_;
   DeferredSums& later_;
   std::array<double, 9>* stress_;
-  double sum_[9] = {};
+  double s0_ = 0, s1_ = 0, s2_ = 0, s3_ = 0, s4_ = 0, s5_ = 0, s6_ = 0, s7_ = 0, s8_ = 0;  // row-major
   int block_ = -1;
 };
 

@@ -30,16 +30,22 @@ inline double shear_limit(const Friction& m, double type_i, double fn, double ra
 }
 
 // The slip of shear force fs (f2 = |fs|²) against the limit: no limit (fs_max ≤ 0) drops the shear
-// forces; beyond it they are scaled by ratio().
+// forces; beyond it they are scaled by ratio(). (Conditions as selections of doubles: the vector
+// lanes take them without branches.)
 struct Slip {
   double fs_max, f2;
-  bool drop() const { return !(fs_max > 0); }
-  bool scale() const { return !drop() && f2 > fs_max * fs_max; }
-  double ratio() const { return fs_max / std::sqrt(f2); }
-  // One component of a shear force after the slip (ratio: this->ratio(), evaluated by the caller).
-  double slid(double v, double ratio) const { return drop() ? 0.0 : (scale() ? v * ratio : v); }
-  // The contact is sliding: beyond its limit, or loaded without one.
-  bool sliding(double fn) const { return drop() ? (fn != 0 || f2 > 0) : scale(); }
+  double drop, scale;  // 1 or 0 (doubles, as every lane quantity: the vector units take them alike)
+  double ratio;        // the scaling factor fs_max/|fs| (used where scale is 1)
+  Slip(double limit, double f2_)
+      : fs_max(limit), f2(f2_), drop(!(limit > 0) ? 1.0 : 0.0),
+        scale(drop != 0 ? 0.0 : (f2_ > limit * limit ? 1.0 : 0.0)), ratio(limit / std::sqrt(f2_)) {}
+  // One component of a shear force after the slip.
+  double slid(double v) const { return drop != 0 ? 0.0 : (scale != 0 ? v * ratio : v); }
+  // `mark` if the contact is sliding (beyond its limit, or loaded without one), else 0.
+  double sliding(double fn, double mark) const {
+    const double loaded = (fn != 0 ? 1.0 : 0.0) + (f2 > 0 ? 1.0 : 0.0);
+    return drop != 0 ? (loaded > 0 ? mark : 0.0) : (scale != 0 ? mark : 0.0);
+  }
 };
 
 }  // namespace asbal::dem::law

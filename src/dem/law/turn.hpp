@@ -13,7 +13,7 @@ namespace asbal::dem::law {
 
 // The history turns when the contact was one at its last update and its normal changed.
 inline bool normal_moved(double ox, double oy, double oz, double nx, double ny, double nz) {
-  return ox != nx || oy != ny || oz != nz;
+  return (ox != nx) | (oy != ny) | (oz != nz);  // (no short circuit: vector lanes)
 }
 
 struct Turn {
