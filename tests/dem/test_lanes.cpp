@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,19 +31,22 @@ const Packing& dense() {
   return p;
 }
 
+using Switch = std::function<void(Engine&)>;  // a switch of the law, applied to both engines
+
 // A sheared, compressed packing: contacts form, slide, turn and open.
-Engine sample(BenchMode mode, bool damped, bool general, bool cohesive) {
+Engine sample(BenchMode mode, bool damped, bool general, bool cohesive, const Switch& with = {}) {
   Engine e = bench_engine(dense(), mode);
   if (!damped) e.set_damping(0, 0, false, false);
   if (cohesive) e.set_cohesion(1, 1, 2e3, 1e3, mode == BenchMode::Elastic ? 0 : 4e-4);  // Pa, Pa, m
   e.set_grid(-20, -20, -20, 50, 0, 0);
+  if (with) with(e);
   if (general) e.set_contact_law(std::make_shared<GeneralPath>());
   return e;
 }
 
-void compare(BenchMode mode, bool damped, bool cohesive = false) {
+void compare(BenchMode mode, bool damped, bool cohesive = false, const Switch& with = {}) {
   const long cycles = testing::kSanitized ? 40 : 400;
-  Engine fast = sample(mode, damped, false, cohesive), slow = sample(mode, damped, true, cohesive);
+  Engine fast = sample(mode, damped, false, cohesive, with), slow = sample(mode, damped, true, cohesive, with);
   fast.cycle(cycles);
   slow.cycle(cycles);
   const Measurement m = fast.measure();
@@ -85,6 +89,33 @@ TEST(Lanes, Asbal1995BinderMatchTheGeneralLawBitwise) { compare(BenchMode::Asbal
 TEST(Lanes, ExactBinderMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Binder, true); }
 TEST(Lanes, CohesiveDryMatchTheGeneralLawBitwise) { compare(BenchMode::Elastic, false, true); }
 TEST(Lanes, CohesiveBinderMatchTheGeneralLawBitwise) { compare(BenchMode::Binder, false, true); }
+
+// Every other switch of the law, each against the general law as above.
+TEST(Lanes, Asbal1995BinderMatchTheGeneralLawWithStiffnessDamping) { compare(BenchMode::Asbal1995, true); }
+TEST(Lanes, BinderTensionMatchTheGeneralLawBitwise) {
+  compare(BenchMode::Binder, false, false, [](Engine& e) { e.set_binder_tension(true); });
+}
+TEST(Lanes, Asbal1995BinderTensionMatchTheGeneralLawBitwise) {
+  compare(BenchMode::Asbal1995, false, false, [](Engine& e) { e.set_binder_tension(true); });
+}
+// Binder film constants: the bench's contact constants given as moduli (× Lmin/A_pap), so that the
+// constants the engine derives are about the same.
+TEST(Lanes, FilmConstantsMatchTheGeneralLawBitwise) {
+  compare(BenchMode::Binder, false, false, [](Engine& e) {
+    const double r = dense().radius[0], lmin = 4e-4, f = lmin / binder_area(r, r, lmin);  // m, m, 1/m
+    const BenchMaterial m;
+    e.set_constants_mode(ConstantsMode::FromBinderFilm);
+    e.set_normal(1, 1, m.kn, Burgers{m.Km * f, m.Cm * f, m.Kk * f, m.Ck * f});
+    e.set_shear(1, 1, m.ks, Burgers{1.5 * m.Km * f, 1.5 * m.Cm * f, 1.5 * m.Kk * f, 1.5 * m.Ck * f});  // (E/3)
+  });
+}
+TEST(Lanes, TwoDimensionalMatchTheGeneralLawBitwise) {
+  compare(BenchMode::Binder, false, false, [](Engine& e) { e.set_2d(true); });
+}
+// Hertz–Mindlin is not a lane law: the engine's direct scalar path against the general law.
+TEST(Lanes, HertzDirectPathMatchesTheGeneralLawBitwise) {
+  compare(BenchMode::Binder, false, false, [](Engine& e) { e.set_hertz(1, 5e8, 0.25); });  // Pa
+}
 
 // A contact whose centre line turns over within one step (b passes through a): the stored shear has no
 // unique rotation, and the vector loop hands the pair back to the general law.
