@@ -75,11 +75,6 @@ BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area,
   return {E_moduli.E1 * f, E_moduli.eta1 * f, E_moduli.E2 * f, E_moduli.eta2 * f};
 }
 
-std::unique_ptr<ContactLaw> make_contact_law(const std::string& name) {
-  if (name == "asbal") return std::make_unique<AsbalLaw>();
-  throw std::invalid_argument("unknown contact law '" + name + "' (known: asbal)");
-}
-
-std::vector<std::string> contact_law_names() { return {"asbal"}; }
+std::unique_ptr<ContactLaw> make_asbal_law() { return std::make_unique<AsbalLaw>(); }  // (law_registry.cpp)
 
 }  // namespace asbal::dem

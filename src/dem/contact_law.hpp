@@ -62,6 +62,7 @@ BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area,
 struct HertzConstants {
   bool enabled = false;
   double G_a = 0, nu_a = 0, G_b = 0, nu_b = 0;
+  bool operator==(const HertzConstants&) const = default;
 };
 
 // What prepare() precomputes for one dt: the binder steps, shared by every contact of the pair type.
@@ -73,7 +74,9 @@ struct PreparedBinder {
   law::BinderStep step_n, step_s;  // both integrations' steps
 };
 
-struct PairConstants {
+// The physical constants of a pair type, as the law reads them (compared whole: two pair types with
+// equal constants run the same law).
+struct LawConstants {
   double kn = 0, ks = 0;            // linear aggregate springs (NORMAL akn, SHEAR aks)
   BinderConstants binder_n, binder_s;
   double mu_p = 0, mu_a = 0;        // aggregate and binder friction (FRICTION amu, asmu)
@@ -82,6 +85,10 @@ struct PairConstants {
   HertzConstants hertz;             // replaces kn, ks when enabled
   bool binder_tension = false;      // extension: keep binder tension instead of ASBAL's no-tension reset
   BinderIntegration integration = BinderIntegration::Exact;
+  bool operator==(const LawConstants&) const = default;
+};
+
+struct PairConstants : LawConstants {
   PreparedBinder prepared;          // optional cache, filled by prepare()
 };
 
@@ -142,6 +149,17 @@ class ContactLaw {
   // no exceptions. On type None the state is cleared (the engine deletes the contact).
   virtual ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt,
                                ContactState& s) const = 0;
+  // The law's own per-contact history beyond ContactState: named columns of doubles, zero for a new
+  // contact, which the engine keeps per contact, remaps at each list rebuild and writes by name to the
+  // state file with the law's name and history_version() (a state whose law differs is refused).
+  // The engine then calls update_history() with the contact's columns (history_columns().size()).
+  virtual std::vector<std::string> history_columns() const { return {}; }
+  virtual int history_version() const { return 1; }
+  virtual ContactResult update_history(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                                       double* history) const {
+    (void)history;
+    return update(g, c, dt, s);
+  }
   // The contact's complex stiffness at ω about state s as update() left it (sliding: as update()
   // ruled; dt: the step, for laws whose response depends on it). Empty: the law does not say.
   virtual std::optional<ContactStiffness> complex_stiffness(const ContactGeometry& g, const PairConstants& c,
@@ -161,7 +179,7 @@ ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, dou
 ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
                                          const ContactState& s, bool sliding, double omega) noexcept;
 
-// Contact laws registered by name ("asbal": the ASBAL compound law of model.md §4).
+// Contact laws by name, from the table of law_registry.cpp ("asbal": the ASBAL compound law).
 // Throws std::invalid_argument naming the known laws for an unknown name.
 std::unique_ptr<ContactLaw> make_contact_law(const std::string& name);
 std::vector<std::string> contact_law_names();

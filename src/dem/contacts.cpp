@@ -93,6 +93,13 @@ Contacts Engine::Impl::contact_list() const {
   for (int a = 0; a < store.particles(); ++a)
     for (int k = store.first[a]; k < store.first[a + 1]; ++k)
       if (store.contact(k)) c.state.push_back(store.state(k));
+  const long w = store.history_width;
+  if (w > 0) {
+    c.history_names = law->history_columns();
+    for (int k = 0; k < store.size(); ++k)
+      if (store.contact(k))
+        c.history.insert(c.history.end(), store.law_history.begin() + k * w, store.law_history.begin() + (k + 1) * w);
+  }
   return c;
 }
 

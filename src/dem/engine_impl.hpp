@@ -82,7 +82,7 @@ struct Engine::Impl {
     return (((sa - 1) * kTypes + (sb - 1)) * kTypes + (za - 1)) * kTypes + (zb - 1);
   }
 
-  void prepare();                    // time_step.cpp: constants, Lmin table
+  void prepare();                    // pair_constants.cpp: constants, Lmin table, lane_pair
   double dt() const;                 // time_step.cpp
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
   void update_neighbours();          // neighbours.cpp: the Verlet list, when it is due

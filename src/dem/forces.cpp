@@ -86,7 +86,10 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       Vec3 fb, tqa, tqb;
       if constexpr (Generic) {
         geo.rel_velocity = vrel;
-        const ContactResult res = law->update(geo, pc, dt, cs);
+        const int w = st.history_width;
+        double* own_history = w > 0 ? st.law_history.data() + static_cast<long>(k) * w : nullptr;
+        if (w > 0 && !(flag[k] & kInRange)) std::fill_n(own_history, w, 0.0);  // a new contact's
+        const ContactResult res = w > 0 ? law->update_history(geo, pc, dt, cs, own_history) : law->update(geo, pc, dt, cs);
         r = {res.type, res.fn, res.fs, res.sliding};
         // the law's own moments, and the damping as pair_forces() adds it
         LawForces shearless = r;
@@ -130,6 +133,13 @@ void Engine::Impl::contact_forces(double dt) {
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
+  if (generic) {  // the law's own history columns (present from the first list built under it)
+    const int w = static_cast<int>(law->history_columns().size());
+    if (store.history_width != w || store.law_history.size() != store.b.size() * static_cast<std::size_t>(w)) {
+      store.history_width = w;
+      store.law_history.assign(store.b.size() * static_cast<std::size_t>(w), 0.0);
+    }
+  }
   if (beta > 0 && record) {  // the damping record takes the room of the list rebuild's scratch
     store.release_scratch();
     listed = PairList{};

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace asbal::dem {
 
@@ -47,6 +48,7 @@ void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
   s.law_out.assign(generic ? n : 0, LawOutput{});
+  s.law_history.assign(generic ? n * s.history_width : 0, 0.0);
 }
 
 // The CSR of the store's pairs (a, b sorted by (a, b)) and the first listed partner below each
@@ -67,6 +69,15 @@ void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) spare[i] = from[i] >= 0 ? v[from[i]] : typename V::value_type{};
   v.swap(spare);
+}
+
+// The history columns, w per pair, likewise.
+void remap_columns(LargeVector<double>& v, const LargeVector<int>& from, long n, int w) {
+  if (v.empty() || w == 0) return;
+  LargeVector<double> out(static_cast<std::size_t>(n * w), 0.0);
+  for (long i = 0; i < n; ++i)
+    if (from[i] >= 0) std::copy_n(v.begin() + static_cast<long>(from[i]) * w, w, out.begin() + i * w);
+  v.swap(out);
 }
 }  // namespace
 
@@ -106,6 +117,7 @@ void rebuild(PairStore& store, PairList& pairs, int np, int threads) {
   remap(store.law_state, states, from, n, threads);
   LargeVector<LawOutput> outs;
   remap(store.law_out, outs, from, n, threads);
+  remap_columns(store.law_history, from, n, store.history_width);
   if (store.flag.empty()) store.flag.assign(n, 0);  // the first list
   if (store.agg.fn.empty()) store.agg.assign(n);
 }
@@ -114,6 +126,9 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
   bool binder = false;
   for (const ContactState& s : old.state)
     binder = binder || s.fn_bind != 0 || s.uk_n != 0 || s.fs_bind.squaredNorm() != 0 || s.uk_s.squaredNorm() != 0;
+  store.history_width = static_cast<int>(old.history_names.size());
+  if (old.history.size() != old.a.size() * old.history_names.size())
+    throw std::invalid_argument("contact list: the history columns do not match the contacts in number");
   resize(store, pairs.size(), binder, false, generic);
   std::copy(pairs.a.begin(), pairs.a.end(), store.a.begin());
   std::copy(pairs.b.begin(), pairs.b.end(), store.b.begin());
@@ -130,6 +145,9 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
       store.flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(t));
       store.agg.set_geometry(k, s.last_normal, 0.0);
       store.set_state(k, s);
+      const long w = store.history_width;
+      if (generic && w > 0)
+        std::copy_n(old.history.begin() + static_cast<long>(j) * w, w, store.law_history.begin() + k * w);
     }
 }
 

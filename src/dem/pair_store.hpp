@@ -106,6 +106,9 @@ struct PairStore {
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   LargeVector<ContactState> law_state;
   LargeVector<LawOutput> law_out;
+  // and its own history columns (ContactLaw::history_columns), pair k's at [k·w, (k + 1)·w)
+  int history_width = 0;
+  LargeVector<double> law_history;
   // rebuild()'s scratch, kept from one rebuild to the next (fresh pages for every list would cost
   // more than moving the history): new pair → old pair, and one field's worth of storage
   LargeVector<int> from;

@@ -12,7 +12,10 @@ namespace asbal::dem {
 
 namespace {
 
-constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
+// Format 03: the contact history by named columns (ContactState's, then the law's own), with the
+// law's name and history version. Format 02 (fixed history, no names) is refused by name.
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
+constexpr char kMagic02[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
 
 struct Writer {
   std::vector<std::uint8_t>& out;
@@ -113,12 +116,20 @@ void contact_fields(IO& io, C& c) {
   io.vec(c.force_on_b); io.vec(c.type); io.vec(c.sliding);
 }
 
-// The contact law's history, field by field (no padding bytes in the stream).
+// The contact law's history, field by field (no padding bytes in the stream), under these names.
 static_assert(sizeof(ContactState) == 128, "ContactState changed: list its fields in history() below");
+const std::vector<std::string> kStateColumns = {"fn_agg", "fs_agg", "fn_bind", "uk_n", "fs_bind", "uk_s", "last_normal",
+                                                "last_type"};
 template <class IO, class H, class F>
 void history(IO& io, H& h, F&& item) {
   item(io, h.fn_agg); item(io, h.fs_agg); item(io, h.fn_bind); item(io, h.uk_n); item(io, h.fs_bind);
   item(io, h.uk_s); item(io, h.last_normal); item(io, h.last_type);
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  return "(" + s + ")";
 }
 
 }  // namespace
@@ -134,8 +145,13 @@ std::vector<std::uint8_t> Engine::serialize() const {
   w.put(rng.str());
   particle_fields(w, s.p);
   contact_fields(w, s.c);
+  w.vec(kStateColumns);
   w.put(static_cast<std::uint64_t>(s.c.state.size()));
   for (const ContactState& cs : s.c.state) history(w, cs, [](Writer& io, const auto& v) { io.put(v); });
+  w.put(impl_->law->name());
+  w.put(static_cast<std::int32_t>(impl_->law->history_version()));
+  w.vec(s.c.history_names);
+  w.vec(s.c.history);
   return out;
 }
 
@@ -144,6 +160,10 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   Reader r{bytes};
   char magic[8];
   r.raw(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic02, sizeof magic) == 0)
+    throw std::runtime_error(
+        "engine state: format 02 (a fixed contact history without column names), written before this build; "
+        "it reads format 03 (named history columns, the law's name and version): write the state again");
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
   fields(r, s, [](Reader& io, auto& v) { io.get(v); });
@@ -154,11 +174,36 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (!is) throw std::runtime_error("engine state: the random generator state is malformed");
   particle_fields(r, s.p);
   contact_fields(r, s.c);
+  std::vector<std::string> columns;
+  r.vec(columns);
+  if (columns != kStateColumns)
+    throw std::runtime_error("engine state: the contact state has columns " + joined(columns) + ", this build " +
+                             joined(kStateColumns));
   std::uint64_t n = 0;
   r.get(n);
   if (n != s.c.a.size()) throw std::runtime_error("engine state: contact arrays disagree in length");
   s.c.state.resize(n);
   for (ContactState& cs : s.c.state) history(r, cs, [](Reader& io, auto& v) { io.get(v); });
+  std::string law_name;
+  std::int32_t version = 0;
+  r.get(law_name);
+  r.get(version);
+  r.vec(s.c.history_names);
+  r.vec(s.c.history);
+  if (s.c.history.size() != n * s.c.history_names.size())
+    throw std::runtime_error("engine state: the law's history columns disagree with the contacts in length");
+  // the law that will continue these contacts (restore() picks it by name) must keep the same history
+  const std::shared_ptr<const ContactLaw> law =
+      law_name == impl_->law->name() ? impl_->law : std::shared_ptr<const ContactLaw>(make_contact_law(law_name));
+  const std::vector<std::string> expected = law->history_columns();
+  if (version != law->history_version() || s.c.history_names != expected)
+    throw std::runtime_error(fmt::format(
+        "engine state: contact law '{}' history version {} with columns {}; this build's '{}' is version {} with "
+        "columns {}",
+        law_name, version, joined(s.c.history_names), law_name, law->history_version(), joined(expected)));
+  if (law_name != s.set.law_name)
+    throw std::runtime_error("engine state: the contacts' law '" + law_name + "' is not the settings' law '" +
+                             s.set.law_name + "'");
   if (r.pos != bytes.size()) throw std::runtime_error("engine state: trailing bytes after the state");
   const auto np = s.p.pos.size();
   for (std::size_t len : {s.p.vel.size(), s.p.radius.size(), s.p.fixed.size(), s.p.rotation.size()})

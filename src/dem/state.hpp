@@ -49,6 +49,10 @@ struct Contacts {
   std::vector<Vec3> force_on_b;      // total (law + stiffness damping)
   std::vector<std::int8_t> type;     // ContactType
   std::vector<std::uint8_t> sliding;
+  // the contact law's own history columns (ContactLaw::history_columns): contact i's at
+  // [i·w, (i + 1)·w), w = history_names.size()
+  std::vector<std::string> history_names;
+  std::vector<double> history;
   int size() const { return static_cast<int>(a.size()); }
 };
 

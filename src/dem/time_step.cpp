@@ -1,74 +1,9 @@
-// Time step (model.md §6) and the per-pair contact constants derived from the settings.
+// The time step (model.md §6).
 #include <cmath>
-#include <stdexcept>
 
 #include "dem/engine_impl.hpp"
 
 namespace asbal::dem {
-
-namespace {
-
-BinderConstants as_given(const Burgers& b) { return {b.E1, b.eta1, b.E2, b.eta2}; }
-
-}  // namespace
-
-void Engine::Impl::prepare() {
-  const Settings& st = s.set;
-  free_motion = motion_is_free();
-  constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
-  binder_active = false;
-  bool lanes = true;
-  lane_pair = -1;
-  const double step = dt();
-  std::array<bool, kTypes> surf_used{}, size_used{};  // only the combinations present are prepared
-  for (auto t : s.p.surf_type) surf_used[t - 1] = true;
-  for (auto t : s.p.size_type) size_used[t - 1] = true;
-  for (int sa = 1; sa <= kTypes; ++sa)
-    for (int sb = 1; sb <= kTypes; ++sb) {
-      const SurfacePair& sp = st.pairs[sa - 1][sb - 1];
-      lmin[sa - 1][sb - 1] = sp.lmin;
-      for (int za = 1; za <= kTypes; ++za)
-        for (int zb = 1; zb <= kTypes; ++zb) {
-          PairConstants& c = constants[pair_index(sa, sb, za, zb)];
-          const SizeType& A = st.sizes[za - 1];
-          const SizeType& B = st.sizes[zb - 1];
-          c.kn = sp.kn;
-          c.ks = sp.ks;
-          c.mu_p = sp.mu_p;
-          c.mu_a = sp.mu_a;
-          c.coh_p = sp.coh_p;
-          c.coh_a = sp.coh_a;
-          c.lmin = sp.lmin;
-          c.binder_tension = st.binder_tension;
-          c.integration = st.integration;
-          if (st.constants_mode == static_cast<int>(ConstantsMode::FromBinderFilm) && sp.lmin > 0) {
-            const double area = binder_area(A.radius, B.radius, sp.lmin);
-            c.binder_n = from_binder_film(sp.bn, area, sp.lmin, false);
-            c.binder_s = from_binder_film(sp.bs, area, sp.lmin, true);
-          } else {
-            c.binder_n = as_given(sp.bn);
-            c.binder_s = as_given(sp.bs);
-          }
-          if (A.hertz || B.hertz) {  // a size type without HERTZ borrows the other's G, ν
-            const SizeType& a = A.hertz ? A : B;
-            const SizeType& b = B.hertz ? B : A;
-            c.hertz = {true, a.shear_modulus, a.poisson, b.shear_modulus, b.poisson};
-          }
-          binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
-          if (surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1]) {
-            const PairConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
-            lanes = lanes && !c.hertz.enabled && c.coh_p == e.coh_p && c.coh_a == e.coh_a && c.kn == e.kn && c.ks == e.ks &&
-                    c.mu_p == e.mu_p && c.mu_a == e.mu_a && c.lmin == e.lmin && c.binder_n == e.binder_n &&
-                    c.binder_s == e.binder_s && c.integration == e.integration &&
-                    c.binder_tension == e.binder_tension;
-            if (lane_pair < 0) lane_pair = pair_index(sa, sb, za, zb);
-          }
-          if (step > 0 && surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])
-            dem::prepare(c, step);
-        }
-    }
-  if (!lanes || step <= 0) lane_pair = -1;
-}
 
 double Engine::Impl::dt() const {
   const Settings& st = s.set;
