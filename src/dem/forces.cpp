@@ -1,11 +1,8 @@
 // CONTACT and ASFORD of the flowchart in one pass over the Verlet pairs: a listed pair within
 // contact range is a contact this cycle, the contact law updates its history, and its force goes to
-// the two particles. Each particle adds its contacts' forces in (a, b) order, and the stress sums
-// run per block of particles in block order, so the results do not depend on the thread count.
-// Where no particle is fixed (free_motion), the same pass makes the MOTION step of each particle as
-// soon as its sums are complete, on the thread whose cache holds it (free_motion.hpp).
-#include <omp.h>
-
+// the two particles through the pass's sums (pair_pass.cpp schedules the rows among the threads and,
+// where no particle is fixed (free_motion), makes the MOTION step of each particle as soon as its
+// sums are complete, on the thread whose cache holds it: free_motion.hpp).
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -36,12 +33,9 @@ double stiffness_damping_beta(const Settings& st, double dt) {
 }  // namespace
 
 template <bool Generic, bool Binder, bool Damp>
-void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
+void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& sums, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
-  const ThreadPairs& tp = range_pairs[t];
-  PairSums sums(p, st, tp, deferred, t, stress_due ? stress_parts.data() : nullptr);
-  const bool signals = t == 0 && range_pairs.size() > 1;
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
   const double limit = s.set.overlap_limit;
@@ -55,8 +49,6 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
   const int* partner = st.b.data();
   std::uint8_t* flag = st.flag.data();
   for (int a = lo; a < hi; ++a) {
-    if (signals && a == tp.early) deferred.early_rows_done();
-    if (a == tp.tail_from && t > 0) deferred.wait_early_rows();
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
     const double ra = rad[a];
     const int sa = surf[a], za = size[a];
@@ -114,7 +106,7 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlapping(k, geo.gap);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
-      const bool own = k >= tp.own_from && k < tp.own_to;
+      const bool own = sums.own(k, k + 1);
       if (stress_due)
         sums.add<true>(own, a, b, fb.x(), fb.y(), fb.z(), tqa.x(), tqa.y(), tqa.z(), tqb.x(), tqb.y(), tqb.z(), rsum, n.x(),
                        n.y(), n.z());
@@ -123,13 +115,10 @@ void Engine::Impl::pair_loop(int t, int lo, int hi, double dt, double beta, Pair
                         n.x(), n.y(), n.z());
     }
   }
-  if (signals && hi <= tp.early) deferred.early_rows_done();
-  sums.finish();
 }
 
 void Engine::Impl::contact_forces(double dt) {
-  Particles& p = s.p;
-  const int np = p.size();
+  const Particles& p = s.p;
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
@@ -147,61 +136,26 @@ void Engine::Impl::contact_forces(double dt) {
   set_damping_record(store, beta > 0 && record);
   contact_index_valid = false;
 
-  const int nblocks = (np + kBlock - 1) / kBlock;
-  const int nt = pair_threads();
-  const std::vector<int>& bound = balance.bounds(nt, store.first.data(), np, kBlock, rebuilds);
-  stress_parts.assign(nblocks, {});
-  deferred.resize(nt);
-  range_pairs.resize(nt);
-  const int early = bound[1] / 2;  // (thread 0's rows below it have their pairs with the periodic wrap)
-  std::vector<PairTrouble> bad(nt);
-  std::vector<MovedBounds> moved(nt);
   const FreeMotion motion = free_motion ? free_motion_step(dt) : FreeMotion{};
   const auto move_range = [&](int from, int to, MovedBounds& m) {
     if (free_motion) move_free(motion, from, to, m.moved2_max, m.bad);
   };
-
-#pragma omp parallel num_threads(nt)
-  {
-    // (thread t takes the ranges t, t + T, ... should the runtime give fewer threads than asked)
-    const int t0 = omp_get_thread_num(), T = omp_get_num_threads();
-    for (int t = t0; t < nt; t += T) {
-      const int lo = bound[t], hi = bound[t + 1];
-      std::fill(p.force.begin() + lo, p.force.begin() + hi, Vec3::Zero());
-      std::fill(p.torque.begin() + lo, p.torque.begin() + hi, Vec3::Zero());
-      ThreadPairs& tp = range_pairs[t];
-      if (!tp.is_for(rebuilds, lo, hi, early)) tp = thread_pairs(store, rebuilds, lo, hi, early);
-      deferred.begin(t, tp.defers);
-    }
-#pragma omp barrier
-    for (int t = t0; t < nt; t += T) {
-      const int lo = bound[t], hi = bound[t + 1];
-      const ThreadPairs& tp = range_pairs[t];
-      const double start = omp_get_wtime();
-      if (generic)
-        beta > 0 ? pair_loop<true, true, true>(t, lo, hi, dt, beta, bad[t])
-                 : pair_loop<true, true, false>(t, lo, hi, dt, beta, bad[t]);
-      else if (lane_pair >= 0)
-        lane_pair_loop(t, lo, hi, dt, beta, bad[t]);
-      else if (binder_active)
-        beta > 0 ? pair_loop<false, true, true>(t, lo, hi, dt, beta, bad[t])
-                 : pair_loop<false, true, false>(t, lo, hi, dt, beta, bad[t]);
-      else
-        beta > 0 ? pair_loop<false, false, true>(t, lo, hi, dt, beta, bad[t])
-                 : pair_loop<false, false, false>(t, lo, hi, dt, beta, bad[t]);
-      // MOTION of the particles whose sums are complete and that no other thread reads (thread 0,
-      // which defers nothing, lets the next thread add its deferred contributions first)
-      double adding = t == 0 ? deferred.add_own(0, p.force.data(), p.torque.data()) : 0;
-      move_range(tp.done_from, tp.done_to, moved[t0]);
-      const double waiting = omp_get_wtime();
-      if (t > 0) adding = deferred.add_own(t, p.force.data(), p.torque.data());
-      // then the rest, complete once this thread's deferred contributions are added
-      const double moving = omp_get_wtime();
-      move_range(lo, tp.done_from, moved[t0]);
-      move_range(tp.done_to, hi, moved[t0]);
-      balance.took(t0, waiting - start + adding + omp_get_wtime() - moving);
-    }
-  }
+  const auto rows = [&](int from, int to, PairSums& sums, PairTrouble& bad) {
+    if (generic)
+      beta > 0 ? pair_loop<true, true, true>(from, to, dt, beta, sums, bad)
+               : pair_loop<true, true, false>(from, to, dt, beta, sums, bad);
+    else if (lane_pair >= 0)
+      lane_pair_loop(from, to, dt, beta, sums, bad);
+    else if (binder_active)
+      beta > 0 ? pair_loop<false, true, true>(from, to, dt, beta, sums, bad)
+               : pair_loop<false, true, false>(from, to, dt, beta, sums, bad);
+    else
+      beta > 0 ? pair_loop<false, false, true>(from, to, dt, beta, sums, bad)
+               : pair_loop<false, false, false>(from, to, dt, beta, sums, bad);
+  };
+  std::vector<PairTrouble> bad;
+  std::vector<MovedBounds> moved;
+  pair_pass(rows, move_range, bad, moved);
   free_moved = {};
   for (const MovedBounds& m : moved) {
     free_moved.moved2_max = std::max(free_moved.moved2_max, m.moved2_max);

@@ -1,7 +1,8 @@
 // The pair loop of forces.cpp for engines whose pair types present share one set of constants,
 // without Hertz (the benchmarks, the dissertation's decks, most specimens): the law runs over runs of
 // consecutive pairs in the vector units (elastic_lanes.hpp); the sums to particles and stress follow
-// in pair order, as in forces.cpp. A test compares the result with the general law's.
+// in pair order through the pass's PairSums, as in forces.cpp. A test compares the result with the
+// general law's.
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -14,7 +15,7 @@
 
 namespace asbal::dem {
 
-void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta, PairTrouble& bad) {
+void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairSums& sums, PairTrouble& bad) {
   PairStore& st = store;
   Particles& p = s.p;
   const PairConstants& pc = constants[lane_pair];
@@ -105,27 +106,12 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     out.check[i] = f.fb.x() + f.fb.y() + f.fb.z() + f.ta.x() + f.ta.y() + f.ta.z();
   };
 
-  PairSums sums(p, st, range_pairs[t], deferred, t, stress_due ? stress_parts.data() : nullptr);
-  const ThreadPairs& own = range_pairs[t];
   const int k_lo = st.first[lo], k_hi = st.first[hi];
-
-  // thread 0 signals before its first run past row `early`; the others wait before the first run
-  // with a pair of row tail_from (thread_pairs.hpp)
-  int signal_at = t == 0 && range_pairs.size() > 1 ? st.first[own.early] : INT_MAX;
-  int wait_at = t > 0 && own.tail_from < hi ? st.first[own.tail_from] : INT_MAX;
 
   ElasticLaneOutput out;
   for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
     const int n = std::min(kLanes, k_hi - k0);
-    if (k0 >= signal_at) {
-      deferred.early_rows_done();
-      signal_at = INT_MAX;
-    }
-    if (k0 + n > wait_at) {
-      deferred.wait_early_rows();
-      wait_at = INT_MAX;
-    }
-    const bool all_own = k0 >= own.own_from && k0 + n <= own.own_to;
+    const bool all_own = sums.own(k0, k0 + n);
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
     if (record)  // only the outputs read the distance (a redone pair's is the redo's)
@@ -160,9 +146,6 @@ void Engine::Impl::lane_pair_loop(int t, int lo, int hi, double dt, double beta,
     else
       sum_run(std::false_type{});
   }
-  if (signal_at != INT_MAX) deferred.early_rows_done();
-  if (wait_at != INT_MAX) deferred.wait_early_rows();  // (a tail without pairs of its own: before its motion)
-  sums.finish();
 }
 
 }  // namespace asbal::dem

@@ -58,6 +58,9 @@ class PairSums {
     }
   }
 
+  // Pairs [k_from, k_to) defer nothing (ThreadPairs::own_from, own_to): add() may be told so.
+  bool own(long k_from, long k_to) const { return k_from >= tp_.own_from && k_to <= tp_.own_to; }
+
   void finish() {
     if (stress_ && block_ >= 0) store_stress();
   }
