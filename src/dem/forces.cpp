@@ -12,6 +12,7 @@
 #include "dem/asbal_law.hpp"
 #include "dem/engine_impl.hpp"
 #include "dem/free_motion.hpp"
+#include "dem/pair_kinematics.hpp"
 
 namespace asbal::dem {
 
@@ -55,29 +56,24 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& s
     for (int k = first[a]; k < first[a + 1]; ++k) {
       const int b = partner[k];
       const Vec3 d = g.min_image(pos[b] - xa);
-      ContactGeometry geo;
-      geo.distance = std::sqrt(dot3(d, d));
-      geo.ra = ra;
-      geo.rb = rad[b];
-      const double rsum = ra + geo.rb;
-      if (!within_contact_range(geo.distance, ra, geo.rb, lmin[sa - 1][surf[b] - 1])) {
+      const double distance = std::sqrt(dot3(d, d));
+      const double rb = rad[b];
+      if (!within_contact_range(distance, ra, rb, lmin[sa - 1][surf[b] - 1])) {
         flag[k] = 0;
         continue;
       }
-      const double inv = 1.0 / geo.distance;
-      geo.normal = d * inv;
-      geo.gap = geo.distance - rsum;
+      const PairKinematics kin = pair_kinematics(d, distance, ra, rb, rate, vel[b] - va, rb * spin[b] + ra * wa);
+      const ContactGeometry& geo = kin.geo;
       const Vec3& n = geo.normal;
-      const Vec3 vrel = RelativeVelocity(rate, vel[b] - va, d, geo.rb * spin[b] + ra * wa, n).vec();
-      const double vn = dot3(vrel, n);
-      const Vec3 vt = vrel - vn * n;
+      const double vn = kin.vn;
+      const Vec3& vt = kin.vt;
+      const double rsum = ra + rb;
       const PairConstants& pc = constants[pair_index(sa, surf[b], za, size[b])];
 
       ContactState cs = st.state(k);
       LawForces r;
       Vec3 fb, tqa, tqb;
       if constexpr (Generic) {
-        geo.rel_velocity = vrel;
         const int w = st.history_width;
         double* own_history = w > 0 ? st.law_history.data() + static_cast<long>(k) * w : nullptr;
         if (w > 0 && !(flag[k] & kInRange)) std::fill_n(own_history, w, 0.0);  // a new contact's

@@ -12,6 +12,7 @@
 #include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
 #include "dem/engine_impl.hpp"
+#include "dem/pair_kinematics.hpp"
 
 namespace asbal::dem {
 
@@ -78,16 +79,12 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairSu
   const auto redo = [&](int i, int k, ElasticLaneOutput& out) {
     const int a = pa[k], b = pb[k];
     const Vec3 d = g.min_image(p.pos[b] - p.pos[a]);
-    ContactGeometry geo;
-    geo.distance = std::sqrt(dot3(d, d));
-    geo.ra = p.radius[a];
-    geo.rb = p.radius[b];
-    geo.normal = d * (1.0 / geo.distance);
-    geo.gap = geo.distance - (geo.ra + geo.rb);
+    const PairKinematics kin = pair_kinematics(d, std::sqrt(dot3(d, d)), p.radius[a], p.radius[b], rate,
+                                               p.vel[b] - p.vel[a], p.radius[b] * p.spin[b] + p.radius[a] * p.spin[a]);
+    const ContactGeometry& geo = kin.geo;
     const Vec3& n = geo.normal;
-    const Vec3 vrel = RelativeVelocity(rate, p.vel[b] - p.vel[a], d, geo.rb * p.spin[b] + geo.ra * p.spin[a], n).vec();
-    const double vn = dot3(vrel, n);
-    const Vec3 vt = vrel - vn * n;
+    const double vn = kin.vn;
+    const Vec3& vt = kin.vt;
     ContactState cs = st.state(k);
     const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs) : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
