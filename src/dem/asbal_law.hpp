@@ -20,33 +20,27 @@
 namespace asbal::dem {
 namespace law_detail {
 
-// The history vectors turned from the last normal o to n (projected where n reversed).
-inline void turn_history(const Vec3& o, const Vec3& n, Vec3* const* v, int count) {
-  const law::Turn turn(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
-  const bool flipped = law::Turn::flipped(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
-  for (int i = 0; i < count; ++i) {
-    Vec3& x = *v[i];
-    if (flipped)
-      turn.project(x.x(), x.y(), x.z());
-    else
-      turn.apply(x.x(), x.y(), x.z());
-  }
-}
-
-// The binder step of one direction: prepare()'s when it was made for this dt and these constants.
-inline const law::BinderStep& step_for(const BinderConstants& b, const BinderConstants& prepared_for,
-                                       const law::BinderStep& prepared, const PairConstants& c, double dt,
-                                       law::BinderStep& scratch) {
-  if (c.prepared.dt == dt && prepared_for == b) return prepared;
-  scratch = binder_step(b, c.integration, dt);
-  return scratch;
-}
-
-inline void binder_advance(const PairConstants& c, const law::BinderStep& e, double v, double& f, double& k) {
-  if (c.integration == BinderIntegration::Exact)
-    law::binder_advance<true>(e, v, f, k);
+// The history vector v turned from the last normal o to n (projected where n reversed).
+inline void turn_history(const law::Turn& turn, bool flipped, Vec3& v) {
+  if (flipped)
+    turn.project(v.x(), v.y(), v.z());
   else
-    law::binder_advance<false>(e, v, f, k);
+    turn.apply(v.x(), v.y(), v.z());
+}
+
+// The binder elements of both directions over the step, with the steps `en`, `es`.
+template <bool Exact>
+inline void binder_elements(const law::BinderStep& en, const law::BinderStep& es, double vn, const Vec3& vt,
+                            ContactState& s) {
+  law::binder_advance<Exact>(en, vn, s.fn_bind, s.uk_n);
+  for (int i = 0; i < 3; ++i) law::binder_advance<Exact>(es, vt[i], s.fs_bind[i], s.uk_s[i]);
+}
+inline void binder_elements(const PairConstants& c, const law::BinderStep& en, const law::BinderStep& es, double vn,
+                            const Vec3& vt, ContactState& s) {
+  if (c.integration == BinderIntegration::Exact)
+    binder_elements<true>(en, es, vn, vt, s);
+  else
+    binder_elements<false>(en, es, vn, vt, s);
 }
 
 inline void clear_forces(ContactState& s) {
@@ -83,8 +77,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
 
   if (s.last_type != ContactType::None &&
       law::normal_moved(s.last_normal.x(), s.last_normal.y(), s.last_normal.z(), n.x(), n.y(), n.z())) {
-    Vec3* history[] = {&s.fs_agg, &s.fs_bind, &s.uk_s};  // (a zero vector stays zero, up to its signs)
-    turn_history(s.last_normal, n, history, Binder ? 3 : 1);
+    const Vec3& o = s.last_normal;  // (a zero vector stays zero, up to its signs)
+    const law::Turn turn(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
+    const bool flipped = law::Turn::flipped(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
+    turn_history(turn, flipped, s.fs_agg);
+    if constexpr (Binder) {
+      turn_history(turn, flipped, s.fs_bind);
+      turn_history(turn, flipped, s.uk_s);
+    }
   }
   s.last_normal = n;
   const ContactType prev = s.last_type;
@@ -115,11 +115,12 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
 
   // Binder, in every case (ASFORD's Type II branch also rotates and uses the spin part here).
   if constexpr (Binder) {
-    law::BinderStep scratch;
-    const law::BinderStep& en = step_for(c.binder_n, c.prepared.n, c.prepared.step_n, c, dt, scratch);
-    binder_advance(c, en, vn, s.fn_bind, s.uk_n);
-    const law::BinderStep& es = step_for(c.binder_s, c.prepared.s, c.prepared.step_s, c, dt, scratch);
-    for (int i = 0; i < 3; ++i) binder_advance(c, es, vt[i], s.fs_bind[i], s.uk_s[i]);
+    // prepare()'s steps when they were made for this dt and these constants, else the same on the fly
+    if (c.prepared.dt == dt && c.prepared.n == c.binder_n && c.prepared.s == c.binder_s)
+      binder_elements(c, c.prepared.step_n, c.prepared.step_s, vn, vt, s);
+    else
+      binder_elements(c, binder_step(c.binder_n, c.integration, dt), binder_step(c.binder_s, c.integration, dt), vn,
+                      vt, s);
     r.fn = s.fn_agg + s.fn_bind;
   } else {
     r.fn = s.fn_agg;
@@ -133,13 +134,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   Vec3 fs = Binder ? Vec3(s.fs_agg + s.fs_bind) : s.fs_agg;
   const law::Friction friction{c.mu_p + c.mu_a, c.mu_a, c.coh_p, c.coh_a};
   const double type_i = r.type == ContactType::TypeI ? 1.0 : 0.0;
-  const law::Slip slip(law::shear_limit(friction, type_i, r.fn, g.ra, g.rb, g.distance, c.lmin), dot3(fs, fs));
+  law::Slip slip(law::shear_limit(friction, type_i, r.fn, g.ra, g.rb, g.distance, c.lmin), dot3(fs, fs), true);
   if (slip.drop != 0) {
     r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
     fs.setZero();
   } else if (slip.scale != 0) {
+    slip.set_ratio();
     for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
       for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
@@ -162,7 +164,9 @@ struct PairForces {
 inline PairForces pair_forces(const LawForces& r, const Vec3& n, double vn, const Vec3& vt, const PairConstants& c,
                               double beta, double ra, double rb) {
   const bool damped = beta > 0 && r.type == ContactType::TypeI;
-  const law::Damping d(law::damping_gains(beta, c.kn, c.ks), vn, n.x(), n.y(), n.z(), vt.x(), vt.y(), vt.z());
+  const law::Damping d = damped ? law::Damping(law::damping_gains(beta, c.kn, c.ks), vn, n.x(), n.y(), n.z(), vt.x(),
+                                               vt.y(), vt.z())
+                                 : law::Damping();
   const law::PairForce f = law::pair_force(r.fn, n.x(), n.y(), n.z(), r.fs.x(), r.fs.y(), r.fs.z(), damped, d);
   PairForces out;
   out.fb = Vec3(f.fbx, f.fby, f.fbz);

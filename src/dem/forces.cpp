@@ -34,7 +34,8 @@ double stiffness_damping_beta(const Settings& st, double dt) {
 }  // namespace
 
 template <bool Generic, bool Binder, bool Damp>
-void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& sums, PairTrouble& bad) {
+void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& pass_sums, PairTrouble& bad) {
+  PairSums sums = pass_sums;  // (a local copy: its sums stay in registers)
   PairStore& st = store;
   Particles& p = s.p;
   const CellGeom g = geom();
@@ -50,6 +51,7 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& s
   const int* partner = st.b.data();
   std::uint8_t* flag = st.flag.data();
   for (int a = lo; a < hi; ++a) {
+    sums.begin(a);
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
     const double ra = rad[a];
     const int sa = surf[a], za = size[a];
@@ -102,15 +104,14 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& s
       if constexpr (Generic) st.law_out[k] = {r.fn, r.fs, fb};
       if (-geo.gap > limit * std::min(ra, geo.rb)) bad.overlapping(k, geo.gap);
       if (!std::isfinite(fb.x() + fb.y() + fb.z() + tqa.x() + tqa.y() + tqa.z())) bad.nan = std::min(bad.nan, k);
-      const bool own = sums.own(k, k + 1);
       if (stress_due)
-        sums.add<true>(own, a, b, fb.x(), fb.y(), fb.z(), tqa.x(), tqa.y(), tqa.z(), tqb.x(), tqb.y(), tqb.z(), rsum, n.x(),
-                       n.y(), n.z());
+        sums.add_to_row<true>(b, fb, tqa, tqb, rsum, n);
       else
-        sums.add<false>(own, a, b, fb.x(), fb.y(), fb.z(), tqa.x(), tqa.y(), tqa.z(), tqb.x(), tqb.y(), tqb.z(), rsum,
-                        n.x(), n.y(), n.z());
+        sums.add_to_row<false>(b, fb, tqa, tqb, rsum, n);
     }
+    sums.end();
   }
+  pass_sums = sums;
 }
 
 void Engine::Impl::contact_forces(double dt) {

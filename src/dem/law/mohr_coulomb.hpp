@@ -30,15 +30,17 @@ inline double shear_limit(const Friction& m, double type_i, double fn, double ra
 }
 
 // The slip of shear force fs (f2 = |fs|²) against the limit: no limit (fs_max ≤ 0) drops the shear
-// forces; beyond it they are scaled by ratio(). (Conditions as selections of doubles: the vector
+// forces; beyond it they are scaled by `ratio`. (Conditions as selections of doubles: the vector
 // lanes take them without branches.)
 struct Slip {
   double fs_max, f2;
   double drop, scale;  // 1 or 0 (doubles, as every lane quantity: the vector units take them alike)
-  double ratio;        // the scaling factor fs_max/|fs| (used where scale is 1)
-  Slip(double limit, double f2_)
+  double ratio;        // the scaling factor fs_max/|fs| (used where scale is 1; lazy: 0 until set_ratio())
+  Slip(double limit, double f2_, bool lazy = false)
       : fs_max(limit), f2(f2_), drop(!(limit > 0) ? 1.0 : 0.0),
-        scale(drop != 0 ? 0.0 : (f2_ > limit * limit ? 1.0 : 0.0)), ratio(limit / std::sqrt(f2_)) {}
+        scale(drop != 0 ? 0.0 : (f2_ > limit * limit ? 1.0 : 0.0)), ratio(lazy ? 0.0 : ratio_of(limit, f2_)) {}
+  static double ratio_of(double limit, double f2) { return limit / std::sqrt(f2); }
+  void set_ratio() { ratio = ratio_of(fs_max, f2); }
   // One component of a shear force after the slip.
   double slid(double v) const { return drop != 0 ? 0.0 : (scale != 0 ? v * ratio : v); }
   // `mark` if the contact is sliding (beyond its limit, or loaded without one), else 0.

@@ -12,7 +12,8 @@ inline DampingGains damping_gains(double beta, double kn, double ks) { return {-
 
 // The damping force e on b and its shear part t, for normal n, normal velocity vn and tangential vt.
 struct Damping {
-  double ex, ey, ez, tx, ty, tz;
+  double ex = 0, ey = 0, ez = 0, tx = 0, ty = 0, tz = 0;
+  Damping() = default;  // none
   Damping(const DampingGains& g, double vn, double nx, double ny, double nz, double vx, double vy, double vz)
       : tx(g.s * vx), ty(g.s * vy), tz(g.s * vz) {
     const double bv = g.n * vn;
