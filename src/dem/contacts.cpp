@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "dem/engine_impl.hpp"
+#include "dem/law/pair_forces.hpp"
 
 namespace asbal::dem {
 
@@ -28,7 +29,9 @@ ContactView Engine::Impl::store_view(int a, int k) const {
   const bool binder = !store.binder.empty();
   v.fn = binder ? h.fn + store.binder.fn[k] : h.fn;
   v.fs = binder ? Vec3(h.fs + Vec3(store.binder.fsx[k], store.binder.fsy[k], store.binder.fsz[k])) : h.fs;
-  v.force_on_b = v.fn * v.normal + v.fs;
+  const law::PairForce f = law::pair_force(v.fn, v.normal.x(), v.normal.y(), v.normal.z(), v.fs.x(), v.fs.y(), v.fs.z(),
+                                           false, law::Damping());
+  v.force_on_b = Vec3(f.fbx, f.fby, f.fbz);
   if (!store.damping.empty() && v.type == ContactType::TypeI) v.force_on_b += store.damping[k];
   return v;
 }
