@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "dem/contact_law.hpp"
 #include "dem/engine.hpp"
@@ -37,18 +38,24 @@ class ElasticLaw : public ContactLaw {
 };
 
 // A bonded elastic network: every pair found in range keeps a normal spring of rest gap = its gap
-// when found (tension allowed) and an incremental shear spring. An elastic solid for servo tests.
+// when found (tension allowed; the law's own history column "rest_gap") and an incremental shear
+// spring. An elastic solid for servo tests.
 class BondedLaw : public ContactLaw {
  public:
   std::string name() const override { return "test-bonded"; }
-  ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) const override {
+  std::vector<std::string> history_columns() const override { return {"rest_gap"}; }
+  ContactResult update(const ContactGeometry&, const PairConstants&, double, ContactState&) const override {
+    return {};  // (the engine calls update_history: this law needs its column)
+  }
+  ContactResult update_history(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                               double* rest_gap) const override {
     if (s.last_type == ContactType::None) {
-      s.uk_n = g.gap;  // rest gap
+      *rest_gap = g.gap;
       s.last_type = ContactType::TypeI;
     }
     ContactResult r;
     r.type = ContactType::TypeI;
-    r.fn = c.kn * (s.uk_n - g.gap);
+    r.fn = c.kn * (*rest_gap - g.gap);
     const Vec3 vt = g.rel_velocity - g.rel_velocity.dot(g.normal) * g.normal;
     s.fs_agg -= c.ks * vt * dt;
     s.fs_agg -= s.fs_agg.dot(g.normal) * g.normal;
