@@ -21,7 +21,8 @@ class PairSums {
  public:
   PairSums(Particles& p, const PairStore& st, const ThreadPairs& tp, DeferredSums& later, int t,
            std::array<double, 9>* stress)
-      : force_(p.force.data()->data()), torque_(p.torque.data()->data()), bfirst_(st.bfirst.data()), tp_(&tp), t_(t),
+      : force_(p.force.empty() ? nullptr : p.force.data()->data()),
+        torque_(p.torque.empty() ? nullptr : p.torque.data()->data()), bfirst_(st.bfirst.data()), tp_(&tp), t_(t),
         later_(&later), stress_(stress) {}
   // (copyable: a pass over rows works on a local copy, which the compiler keeps in registers, and
   // hands it back)
