@@ -90,16 +90,16 @@ struct Engine::Impl {
   void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress
   // pair_pass.cpp: the threads' pass over the pairs, running `physics` on stretches of rows and
   // `motion` on the particles whose sums are complete (bad, moved: per thread)
-  using PairPhysics = std::function<void(int row_from, int row_to, PairSums& sums, PairTrouble& bad)>;
+  using PairPhysics = std::function<void(int row_from, int row_to, PairRows& rows, PairTrouble& bad)>;
   using PairMotion = std::function<void(int from, int to, MovedBounds& moved)>;
   void pair_pass(const PairPhysics& physics, const PairMotion& motion, std::vector<PairTrouble>& bad,
                  std::vector<MovedBounds>& moved);
   // The physics of the rows [lo, hi): forces.cpp,
   template <bool Generic, bool Binder, bool Damp>
-  void pair_loop(int lo, int hi, double dt, double beta, PairSums& sums, PairTrouble& bad);
+  void pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad);
   // and the same in the vector units (forces_lanes.cpp), for engines whose pair types present share
   // one set of constants, constants[lane_pair], without Hertz
-  void lane_pair_loop(int lo, int hi, double dt, double beta, PairSums& sums, PairTrouble& bad);
+  void lane_pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad);
   int lane_pair = -1;  // prepare(): that pair type, or −1
   bool direct_law() const { return s.set.law_name == "asbal" && law->name() == "asbal"; }
   // contacts.cpp: the contacts of the last cycle, from the store or the restored s.c

@@ -34,8 +34,8 @@ double stiffness_damping_beta(const Settings& st, double dt) {
 }  // namespace
 
 template <bool Generic, bool Binder, bool Damp>
-void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& pass_sums, PairTrouble& bad) {
-  PairSums sums = pass_sums;  // (a local copy: its sums stay in registers)
+void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad) {
+  PairSums sums(s.p, store, rows, deferred);
   PairStore& st = store;
   Particles& p = s.p;
   const CellGeom g = geom();
@@ -111,7 +111,7 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairSums& p
     }
     sums.end();
   }
-  pass_sums = sums;
+  rows = sums.rows();
 }
 
 void Engine::Impl::contact_forces(double dt) {
@@ -137,22 +137,22 @@ void Engine::Impl::contact_forces(double dt) {
   const auto move_range = [&](int from, int to, MovedBounds& m) {
     if (free_motion) move_free(motion, from, to, m.moved2_max, m.bad);
   };
-  const auto rows = [&](int from, int to, PairSums& sums, PairTrouble& bad) {
+  const auto physics = [&](int from, int to, PairRows& rows, PairTrouble& bad) {
     if (generic)
-      beta > 0 ? pair_loop<true, true, true>(from, to, dt, beta, sums, bad)
-               : pair_loop<true, true, false>(from, to, dt, beta, sums, bad);
+      beta > 0 ? pair_loop<true, true, true>(from, to, dt, beta, rows, bad)
+               : pair_loop<true, true, false>(from, to, dt, beta, rows, bad);
     else if (lane_pair >= 0)
-      lane_pair_loop(from, to, dt, beta, sums, bad);
+      lane_pair_loop(from, to, dt, beta, rows, bad);
     else if (binder_active)
-      beta > 0 ? pair_loop<false, true, true>(from, to, dt, beta, sums, bad)
-               : pair_loop<false, true, false>(from, to, dt, beta, sums, bad);
+      beta > 0 ? pair_loop<false, true, true>(from, to, dt, beta, rows, bad)
+               : pair_loop<false, true, false>(from, to, dt, beta, rows, bad);
     else
-      beta > 0 ? pair_loop<false, false, true>(from, to, dt, beta, sums, bad)
-               : pair_loop<false, false, false>(from, to, dt, beta, sums, bad);
+      beta > 0 ? pair_loop<false, false, true>(from, to, dt, beta, rows, bad)
+               : pair_loop<false, false, false>(from, to, dt, beta, rows, bad);
   };
   std::vector<PairTrouble> bad;
   std::vector<MovedBounds> moved;
-  pair_pass(rows, move_range, bad, moved);
+  pair_pass(physics, move_range, bad, moved);
   free_moved = {};
   for (const MovedBounds& m : moved) {
     free_moved.moved2_max = std::max(free_moved.moved2_max, m.moved2_max);

@@ -16,8 +16,8 @@
 
 namespace asbal::dem {
 
-void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairSums& pass_sums, PairTrouble& bad) {
-  PairSums sums = pass_sums;  // (a local copy: its sums stay in registers)
+void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad) {
+  PairSums sums(s.p, store, rows, deferred);
   PairStore& st = store;
   Particles& p = s.p;
   const PairConstants& pc = constants[lane_pair];
@@ -144,7 +144,7 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairSu
     else
       sum_run(std::false_type{});
   }
-  pass_sums = sums;
+  rows = sums.rows();
 }
 
 }  // namespace asbal::dem

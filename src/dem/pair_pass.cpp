@@ -45,19 +45,19 @@ void Engine::Impl::pair_pass(const PairPhysics& physics, const PairMotion& motio
       const int lo = bound[t], hi = bound[t + 1];
       const ThreadPairs& tp = range_pairs[t];
       const double start = omp_get_wtime();
-      PairSums sums(p, store, tp, deferred, t, stress_due ? stress_parts.data() : nullptr);
+      PairRows rows{&tp, t, stress_due ? stress_parts.data() : nullptr};
       if (t == 0) {  // thread 0 signals once its rows below `early` are done (if another thread waits)
         const int mid = std::min(early, hi);
-        physics(lo, mid, sums, bad[t]);
+        physics(lo, mid, rows, bad[t]);
         if (nt > 1) deferred.early_rows_done();
-        physics(mid, hi, sums, bad[t]);
+        physics(mid, hi, rows, bad[t]);
       } else {  // the others continue their tails' sums once thread 0 has signalled
         const int mid = tp.tail_from;
-        physics(lo, mid, sums, bad[t]);
+        physics(lo, mid, rows, bad[t]);
         if (mid < hi) deferred.wait_early_rows();
-        physics(mid, hi, sums, bad[t]);
+        physics(mid, hi, rows, bad[t]);
       }
-      sums.finish();
+      PairSums(p, store, rows, deferred).finish();
       // MOTION of the particles whose sums are complete and that no other thread reads (thread 0,
       // which defers nothing, lets the next thread add its deferred contributions first)
       double adding = t == 0 ? deferred.add_own(0, p.force.data(), p.torque.data()) : 0;

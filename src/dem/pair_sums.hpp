@@ -17,15 +17,26 @@ namespace asbal::dem {
 
 inline constexpr int kBlock = 128;  // particles a per stress partial sum
 
+// What a thread's sums carry from one stretch of its rows to the next: its place in the pass, and
+// the open block's stress partial sum.
+struct PairRows {
+  const ThreadPairs* tp = nullptr;
+  int t = 0;                               // the thread
+  std::array<double, 9>* stress = nullptr;  // the blocks' partial sums (nullptr: the stress is not due)
+  int block = -1;
+  std::array<double, 9> sum{};
+};
+
 class PairSums {
  public:
-  PairSums(Particles& p, const PairStore& st, const ThreadPairs& tp, DeferredSums& later, int t,
-           std::array<double, 9>* stress)
+  // A stretch of rows: made from the thread's PairRows and handed back to it (rows()) at its end, so
+  // that each stretch's sums are locals the compiler keeps in registers.
+  PairSums(Particles& p, const PairStore& st, const PairRows& r, DeferredSums& later)
       : force_(p.force.empty() ? nullptr : p.force.data()->data()),
-        torque_(p.torque.empty() ? nullptr : p.torque.data()->data()), bfirst_(st.bfirst.data()), tp_(&tp), t_(t),
-        later_(&later), stress_(stress) {}
-  // (copyable: a pass over rows works on a local copy, which the compiler keeps in registers, and
-  // hands it back)
+        torque_(p.torque.empty() ? nullptr : p.torque.data()->data()), bfirst_(st.bfirst.data()), tp_(r.tp), t_(r.t),
+        later_(&later), stress_(r.stress), s0_(r.sum[0]), s1_(r.sum[1]), s2_(r.sum[2]), s3_(r.sum[3]), s4_(r.sum[4]),
+        s5_(r.sum[5]), s6_(r.sum[6]), s7_(r.sum[7]), s8_(r.sum[8]), block_(r.block) {}
+  PairRows rows() const { return {tp_, t_, stress_, block_, {s0_, s1_, s2_, s3_, s4_, s5_, s6_, s7_, s8_}}; }
 
   // Pair (a, b): force fb on b (−fb on a), moments ta on a and tb on b, stress arm (Ra + Rb) n.
   // own: the caller knows that neither sum is deferred (own() of its pairs). Stress: the stress is
@@ -119,8 +130,8 @@ class PairSums {
   int t_;
   DeferredSums* later_;
   std::array<double, 9>* stress_;
-  double s0_ = 0, s1_ = 0, s2_ = 0, s3_ = 0, s4_ = 0, s5_ = 0, s6_ = 0, s7_ = 0, s8_ = 0;  // row-major
-  int block_ = -1;
+  double s0_, s1_, s2_, s3_, s4_, s5_, s6_, s7_, s8_;  // the open block's stress sum, row-major
+  int block_;
   int a_ = 0;  // the row of begin()
   bool own_a_ = true;
   Vec3 fa_ = Vec3::Zero(), ta_ = Vec3::Zero();
