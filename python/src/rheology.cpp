@@ -105,7 +105,7 @@ void bind_rheology(py::module_& parent) {
      "one): rows (t s, strain, rate 1/s, stress Pa).");
 
   py::class_<r::ShiftLaw>(m, "ShiftLaw", "WLF at and above Td, Arrhenius below (temperatures in °C).")
-      .def(py::init([](double Td, double C1, double C2, double Ea, double R) { return r::ShiftLaw{Td, C1, C2, Ea, R}; }),
+      .def(py::init([](double Td, double C1, double C2, double Ea, double R) { return r::ShiftLaw{Td, C1, C2, Ea, R, r::ShiftKind::wlf_arrhenius, {}}; }),
            py::arg("Td_C") = -11.6, py::arg("C1") = 19.0, py::arg("C2") = 92.0, py::arg("Ea_J_per_mol") = 261.0e3,
            py::arg("R_J_per_molK") = 8.314)
       .def_readwrite("Td_C", &r::ShiftLaw::Td_C).def_readwrite("C1", &r::ShiftLaw::C1)

@@ -21,12 +21,14 @@
 // Cm, Ck in F·time/length; cohesions in F/length²; friction coefficients dimensionless.
 #pragma once
 
+#include <complex>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/contact_areas.hpp"
+#include "dem/law/binder_element.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -60,6 +62,7 @@ BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area,
 struct HertzConstants {
   bool enabled = false;
   double G_a = 0, nu_a = 0, G_b = 0, nu_b = 0;
+  bool operator==(const HertzConstants&) const = default;
 };
 
 // What prepare() precomputes for one dt: the binder steps, shared by every contact of the pair type.
@@ -67,12 +70,13 @@ struct HertzConstants {
 // the same numbers on the fly (identical results, only slower).
 struct PreparedBinder {
   double dt = -1;
-  BinderConstants n, s;                                   // the constants it was prepared for
-  std::optional<rheology::BurgersPropagator> exact_n, exact_s;
-  double inc1995_n = 0, inc1995_s = 0;                    // asbal1995_increment per unit rate
+  BinderConstants n, s;      // the constants it was prepared for
+  law::BinderStep step_n, step_s;  // both integrations' steps
 };
 
-struct PairConstants {
+// The physical constants of a pair type, as the law reads them (compared whole: two pair types with
+// equal constants run the same law).
+struct LawConstants {
   double kn = 0, ks = 0;            // linear aggregate springs (NORMAL akn, SHEAR aks)
   BinderConstants binder_n, binder_s;
   double mu_p = 0, mu_a = 0;        // aggregate and binder friction (FRICTION amu, asmu)
@@ -81,8 +85,16 @@ struct PairConstants {
   HertzConstants hertz;             // replaces kn, ks when enabled
   bool binder_tension = false;      // extension: keep binder tension instead of ASBAL's no-tension reset
   BinderIntegration integration = BinderIntegration::Exact;
+  bool operator==(const LawConstants&) const = default;
+};
+
+struct PairConstants : LawConstants {
   PreparedBinder prepared;          // optional cache, filled by prepare()
 };
+
+// One direction's binder step over dt (inactive constants: an absent element); `integration` picks
+// which of the two steps is filled (both when it is empty).
+law::BinderStep binder_step(const BinderConstants& b, std::optional<BinderIntegration> integration, double dt);
 
 // Precompute the binder steps of `c` for time step dt (call again when dt or the constants change;
 // stale caches are detected and ignored). Not thread-safe on the same `c`; call it before the loop.
@@ -122,6 +134,13 @@ struct ContactResult {
   bool carries_force() const { return type != ContactType::None && (fn != 0 || fs.squaredNorm() != 0); }
 };
 
+// How a contact responds to a small harmonic relative motion about its current state, at angular
+// frequency ω (radians per time unit): force over displacement, complex (real: storage, imaginary:
+// loss), normal (along n) and tangential (each direction in the tangent plane alike).
+struct ContactStiffness {
+  std::complex<double> normal = 0, tangential = 0;
+};
+
 class ContactLaw {
  public:
   virtual ~ContactLaw() = default;
@@ -130,12 +149,37 @@ class ContactLaw {
   // no exceptions. On type None the state is cleared (the engine deletes the contact).
   virtual ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt,
                                ContactState& s) const = 0;
+  // The law's own per-contact history beyond ContactState: named columns of doubles, zero for a new
+  // contact, which the engine keeps per contact, remaps at each list rebuild and writes by name to the
+  // state file with the law's name and history_version() (a state whose law differs is refused).
+  // The engine then calls update_history() with the contact's columns (history_columns().size()).
+  virtual std::vector<std::string> history_columns() const { return {}; }
+  virtual int history_version() const { return 1; }
+  virtual ContactResult update_history(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                                       double* history) const {
+    (void)history;
+    return update(g, c, dt, s);
+  }
+  // The contact's complex stiffness at ω about state s as update() left it (sliding: as update()
+  // ruled; dt: the step, for laws whose response depends on it). Empty: the law does not say.
+  virtual std::optional<ContactStiffness> complex_stiffness(const ContactGeometry& g, const PairConstants& c,
+                                                            double dt, const ContactState& s, bool sliding,
+                                                            double omega) const {
+    (void)g, (void)c, (void)dt, (void)s, (void)sliding, (void)omega;
+    return std::nullopt;
+  }
 };
 
 // The "asbal" law as a plain function, for an engine that wants to call it without the virtual.
 ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept;
+// Its complex stiffness: none out of range (L > Lmin) or for a contact that carries nothing or is at
+// the no-tension cut (total normal force ≤ 0 without binder tension); else, normal: the aggregate
+// spring's tangent stiffness (Type I) plus the binder's E*(ω); tangential: the same in shear, zero
+// while sliding.
+ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
+                                         const ContactState& s, bool sliding, double omega) noexcept;
 
-// Contact laws registered by name ("asbal": the ASBAL compound law of model.md §4).
+// Contact laws by name, from the table of law_registry.cpp ("asbal": the ASBAL compound law).
 // Throws std::invalid_argument naming the known laws for an unknown name.
 std::unique_ptr<ContactLaw> make_contact_law(const std::string& name);
 std::vector<std::string> contact_law_names();
