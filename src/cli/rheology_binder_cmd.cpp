@@ -1,4 +1,4 @@
-// asbal rheology mastercurve | shift | prony | burgers (binder characterisation, model.md §3).
+// asbal rheology mastercurve | shift | prony | burgers (binder characterisation, docs/model.md §3).
 // `tables` lives in rheology_tables_cmd.cpp.
 #include <cmath>
 #include <filesystem>

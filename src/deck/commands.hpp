@@ -1,4 +1,4 @@
-// The command table of the ASBAL deck language (commands.md, Appendix C of the seed) and the
+// The command table of the ASBAL deck language (docs/deck.md; Appendix C of the dissertation) and the
 // parsed, typed form of a deck. Parsing checks the whole deck before anything runs.
 #pragma once
 

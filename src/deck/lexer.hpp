@@ -1,4 +1,4 @@
-// Lexical rules of the ASBAL deck (commands.md): lines, `*` comments, words, Fortran-style
+// Lexical rules of the ASBAL deck (docs/deck.md): lines, `*` comments, words, Fortran-style
 // numbers, and keywords recognised by any prefix at least as long as their minimum.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Appendix A contact areas (model.md §4.3), inline and written as selections so that the vector pair
+// Appendix A contact areas (docs/model.md §4.3), inline and written as selections so that the vector pair
 // loop (elastic_lanes.cpp) evaluates them lane by lane with the scalar law's rounding.
 #pragma once
 

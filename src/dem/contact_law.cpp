@@ -1,4 +1,4 @@
-// The ASBAL compound contact law (model.md §4); conventions in contact_law.hpp, the law in
+// The ASBAL compound contact law (docs/model.md §4); conventions in contact_law.hpp, the law in
 // docs/contact-law.md.
 #include "dem/contact_law.hpp"
 

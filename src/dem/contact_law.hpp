@@ -1,4 +1,4 @@
-// The force law of one contact (model.md §4): the geometry of the pair comes in, the contact's
+// The force law of one contact (docs/model.md §4): the geometry of the pair comes in, the contact's
 // history is updated, the forces go out. Three small pieces, as Yade separates them:
 //   ContactGeometry  — what the engine measures for a pair this cycle;
 //   PairConstants    — the physical constants of the pair of surface (and size) types;
@@ -17,7 +17,7 @@
 //              each sphere's own surface point (ASFORD's arms; they match the arms in v_rel, so the
 //              law does no spurious work; the pair's angular momentum balance is off by the couple
 //              −L (fs × n), zero when the spheres touch).
-// Units: any consistent system (model.md §1). Forces F, lengths, time; kn, ks, Km, Kk in F/length;
+// Units: any consistent system (docs/model.md §1). Forces F, lengths, time; kn, ks, Km, Kk in F/length;
 // Cm, Ck in F·time/length; cohesions in F/length²; friction coefficients dimensionless.
 #pragma once
 
@@ -51,7 +51,7 @@ struct BinderConstants {
   bool operator==(const BinderConstants&) const = default;
 };
 
-// Contact constants from the binder film's material moduli (model.md §4.2): every constant (springs and
+// Contact constants from the binder film's material moduli (docs/model.md §4.2): every constant (springs and
 // dashpots) is the material one times area/Lmin, and shear uses E/3 (incompressible binder, G = E/3).
 // `area` is normally binder_area(Ra, Rb, Lmin).
 BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area, double lmin, bool shear);

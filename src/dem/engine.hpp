@@ -1,8 +1,8 @@
-// The discrete-element engine (model.md §5–9): spheres in a deformable periodic cuboid cell.
+// The discrete-element engine (docs/model.md §5–9): spheres in a deformable periodic cuboid cell.
 // One cycle follows the ASBAL flowchart: contacts → forces → motion → cell → servo → measurements.
 //
 // Conventions of this API
-// - Units: whatever the deck uses (model.md §1); the engine never converts. Angles are returned in
+// - Units: whatever the deck uses (docs/model.md §1); the engine never converts. Angles are returned in
 //   degrees only where a field says so.
 // - Size types and surface types are 1..5 (the deck's numbers). Particle and contact indices are
 //   0-based; error messages print particles 1-based ("particle 18"), as the deck's addresses.
@@ -44,7 +44,7 @@ class NumericalError : public std::runtime_error {
   int particle_, contact_;
 };
 
-// Servo targets of CYCLE (model.md §8); an empty optional is not controlled.
+// Servo targets of CYCLE (docs/model.md §8); an empty optional is not controlled.
 struct ServoTargets {
   std::optional<double> s0, s11, s22, s33, s1ms2;
   bool any() const { return s0 || s11 || s22 || s33 || s1ms2; }
@@ -180,7 +180,7 @@ class Engine {
   // the cycles run: n, or fewer when the stop flag was raised.
   long cycle(long n, const ServoTargets& targets = {}, const Progress& progress = {},
              long progress_every = 0);
-  double time_step() const;                    // Δt = f·2·sqrt(m_min/k_max) (model.md §6)
+  double time_step() const;                    // Δt = f·2·sqrt(m_min/k_max) (docs/model.md §6)
 
   void plot_save();                            // PLOT SAVE: reference for displacements, rotations
   void reset_rotations();                      // RESET

@@ -1,4 +1,4 @@
-// GLOBE and the summary of the flowchart: averaged quantities of model.md §7.
+// GLOBE and the summary of the flowchart: averaged quantities of docs/model.md §7.
 #include <cmath>
 
 #include <Eigen/Eigenvalues>

@@ -1,4 +1,4 @@
-// Servo control of the cell's strain rates (model.md §8).
+// Servo control of the cell's strain rates (docs/model.md §8).
 #include <cmath>
 
 #include "dem/engine_impl.hpp"

@@ -1,4 +1,4 @@
-// The time step (model.md §6).
+// The time step (docs/model.md §6).
 #include <cmath>
 
 #include "dem/engine_impl.hpp"

@@ -1,4 +1,4 @@
-// Two-parallel-Maxwell (2PM) ⇄ Burgers (model.md §3, Appendix H). Both elements obey
+// Two-parallel-Maxwell (2PM) ⇄ Burgers (docs/model.md §3, Appendix H). Both elements obey
 // σ + p1 σ̇ + p2 σ̈ = q1 ε̇ + q2 ε̈, so the conversion is exact both ways and the two have the same
 // complex modulus at every frequency. Units: moduli Pa, viscosities Pa·s (any consistent units work).
 #pragma once

@@ -1,4 +1,4 @@
-// The dissertation's named parameter sets (model.md §2; E in Pa, η in Pa·s):
+// The dissertation's named parameter sets (docs/model.md §2; E in Pa, η in Pa·s):
 //   Table 2.1 (strain-rate schedule, Figures 2.4–2.6): maxwell1..3, kelvin1..3, burgers1..3;
 //   Table 2.3 (complex moduli, Figures 2.8–2.10):      maxwell, kelvin, burgers.
 #pragma once

@@ -1,4 +1,4 @@
-// The linear viscoelastic elements of Chapter 2 (model.md §2): Maxwell, Kelvin–Voigt and Burgers.
+// The linear viscoelastic elements of Chapter 2 (docs/model.md §2): Maxwell, Kelvin–Voigt and Burgers.
 // Unit-agnostic: "stress" and "strain" may as well be force and displacement (the DEM binder element
 // uses Burgers with contact constants). Every parameter must be positive and finite (validate()).
 //
@@ -18,7 +18,7 @@ struct Maxwell {
   double E, eta;
 
   double relaxation_time() const { return eta / E; }
-  // σ(t) under constant rate from σ(0) = sigma0 (model.md §2.1).
+  // σ(t) under constant rate from σ(0) = sigma0 (docs/model.md §2.1).
   double stress_at(double t, double sigma0, double rate) const;
   double creep_compliance(double t) const;    // 1/E + t/η
   double relaxation_modulus(double t) const;  // E e^(−t/T)
@@ -52,7 +52,7 @@ struct Burgers {
   double r1() const;
   double r2() const;
 
-  // σ(t) under constant rate from σ(0) = sigma0, with σ̇(0+) = E1·rate: model.md §2.1 as printed
+  // σ(t) under constant rate from σ(0) = sigma0, with σ̇(0+) = E1·rate: docs/model.md §2.1 as printed
   // (the dissertation's α + β e^(−r1 t) + γ e^(−r2 t)), evaluated in a form stable at equal roots.
   double stress_at(double t, double sigma0, double rate) const;
   // The general solution: σ(0) = sigma0 and σ̇(0+) = stress_rate0 (for a state: stress_rate(s, rate)).
@@ -105,7 +105,7 @@ class BurgersPropagator {
   BurgersStep step_;
 };
 
-// The zero-state increment of the 1995 ASFORD code (model.md §4.2 item 2): α + β e^(−r1 dt) + γ e^(−r2 dt)
+// The zero-state increment of the 1995 ASFORD code (docs/model.md §4.2 item 2): α + β e^(−r1 dt) + γ e^(−r2 dt)
 // with σ(0) = 0 and ε̇0 = rate, i.e. the stress reached from rest after dt at constant rate. Stateless:
 // an element integrated this way cannot relax; it exists to reproduce the dissertation's numbers.
 double asbal1995_increment(const Burgers& b, double rate, double dt);

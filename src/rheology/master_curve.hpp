@@ -1,4 +1,4 @@
-// Binder master curves (model.md §3): the Christensen–Anderson (CA) model and its modified form
+// Binder master curves (docs/model.md §3): the Christensen–Anderson (CA) model and its modified form
 // (CAM, Marasteanu & Anderson 1999), and fitting them to isotherms shifted to a reference temperature.
 //
 //   |G*(ω)| = Gg [1 + (ωc/ω)^v]^(−w/v),   δ(ω) = 90° w / [1 + (ω/ωc)^v]
@@ -59,7 +59,7 @@ MasterCurveFit fit_master_curve(const SweepData& data, const ShiftLaw& law, doub
 
 // A frequency sweep read off a master curve: extensional E' and E'' (E* = 3 G*) at the frequencies
 // (Hz) measured at temperature T, the curve holding at Tref. For temperatures without a measured
-// isotherm (model.md §10: shift the master curve to T, then fit the 2PM).
+// isotherm (docs/model.md §10: shift the master curve to T, then fit the 2PM).
 std::vector<ModulusPoint> sample_extensional(const MasterCurve& c, const ShiftLaw& law, double Tref_C, double T_C,
                                              const std::vector<double>& frequencies_Hz);
 

@@ -1,4 +1,4 @@
-// Generalised Maxwell model (Prony series) with zero equilibrium modulus (model.md §3):
+// Generalised Maxwell model (Prony series) with zero equilibrium modulus (docs/model.md §3):
 //   E*(ω) = Σ_k g_k iωτ_k / (1 + iωτ_k)
 // g_k: mode strength (Pa), τ_k: relaxation time (s); the dashpot of mode k has viscosity g_k τ_k.
 // The two-term series is the two-parallel-Maxwell (2PM) element.

@@ -1,4 +1,4 @@
-// Piecewise-constant strain-rate schedules and an element's response to one (model.md §2.1).
+// Piecewise-constant strain-rate schedules and an element's response to one (docs/model.md §2.1).
 //
 // Schedule files are CSV: a header line naming the columns, then one stage per line:
 //     t_start_s,t_end_s,rate_per_s            (strain rate in 1/s)
@@ -45,7 +45,7 @@ struct Sample {
 enum class Evaluation {
   ClosedForm,  // the closed form of each stage from the state at its start
   Stepping,    // the stateful element advanced sample to sample (exact per step)
-  // model.md §2.1 chained stage by stage from σ(0) alone, σ̇(0+) = E1 ε̇0 (the dissertation's
+  // docs/model.md §2.1 chained stage by stage from σ(0) alone, σ̇(0+) = E1 ε̇0 (the dissertation's
   // derivation drops dσ(0)/dt): for Burgers this forgets the Kelvin part's state at every rate
   // change, so it is not the element's response; Maxwell and Kelvin are unaffected.
   Dissertation,

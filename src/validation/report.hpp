@@ -1,5 +1,5 @@
 // docs/validation.md and its figures from a Validation: every result beside the published one
-// (spec/reference-results.md), the dissertation's figures redrawn from asbal's runs, and the
+// (the published values, kept in report.cpp), the dissertation's figures redrawn from asbal's runs, and the
 // hand-written discussion (validation/discussion.md) included as it is.
 #pragma once
 

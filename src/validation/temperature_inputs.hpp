@@ -1,4 +1,4 @@
-// The binder and particle inputs of the temperature series (model.md §10, Chapter 4): at each
+// The binder and particle inputs of the temperature series (docs/model.md §10, Chapter 4): at each
 // temperature the isotherm of a frequency sweep is fitted exactly at its first two frequencies
 // (PACE's fit, 10 and 5 Hz), reported in PACE's convention (E = 2 × mode strength, Appendix G's E
 // column, which is what Table 4.2 converted) and converted to the Burgers element (Appendix H).

@@ -1,5 +1,5 @@
 // The dissertation's two decks (examples/) run to the end through the interpreter; the numbers
-// checked are the "exact" rows of spec/reference-results.md. About 2 s + 10 s in a release build;
+// checked are the dissertation's numbers that asbal reproduces exactly (docs/validation.md). About 2 s + 10 s in a release build;
 // skipped under the sanitizers, where they take minutes (scripts/test.sh runs the release build too).
 #include <gtest/gtest.h>
 

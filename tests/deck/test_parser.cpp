@@ -1,4 +1,4 @@
-// The deck parser against commands.md: every command and abbreviation, every argument form,
+// The deck parser against docs/deck.md: every command and abbreviation, every argument form,
 // and each error with its line number. Expected values are read off the spec by hand.
 #include <gtest/gtest.h>
 

@@ -53,7 +53,7 @@ TEST(DeckRun, CsvHasTheFixedHeaderAndOneRowPerPrintPlusTheEnd) {
   EXPECT_EQ(rows[2].substr(0, 3), "40,");
   EXPECT_EQ(rows[3].substr(0, 3), "40,");
   EXPECT_EQ(r.summary.csv_rows, 3);
-  // lx after 40 cycles of ed11 = -2e-2: 40 * (1 - 2e-2 dt)^40, dt from the row (compounding, model.md §5)
+  // lx after 40 cycles of ed11 = -2e-2: 40 * (1 - 2e-2 dt)^40, dt from the row (compounding, docs/model.md §5)
   const auto& m = r.summary.final;
   EXPECT_NEAR(m.lx, 40 * std::pow(1 - 2e-2 * m.dt, 40), 1e-9 * 40);
   EXPECT_EQ(m.cycle, 40);

@@ -160,7 +160,7 @@ TEST(ContactMohrCoulomb, SlidingScalesAggregateAndBinderAlike) {
   EXPECT_NEAR(s.fs_agg.y() / s.fs_bind.y(), c.ks * 1e-3 / kb, 1e-12 * c.ks * 1e-3 / kb);
 }
 
-// K = E·A_pap/Lmin for every constant in the normal direction; E/3 in shear (model.md §4.2).
+// K = E·A_pap/Lmin for every constant in the normal direction; E/3 in shear (docs/model.md §4.2).
 TEST(ContactBinderFilm, ConstantsFromModuli) {
   const rheology::Burgers E{2e8, 3e9, 4e7, 5e8};
   const double A = binder_area(2, 3, 0.4), lmin = 0.4;

@@ -1,5 +1,5 @@
-// The binder element of a contact driven directly (model.md §4.2): exact integration against the
-// closed forms of model.md §2, relaxation, the stateless 1995 increment, the vector shear element and
+// The binder element of a contact driven directly (docs/model.md §4.2): exact integration against the
+// closed forms of docs/model.md §2, relaxation, the stateless 1995 increment, the vector shear element and
 // the rotation of the stored shear state with the normal.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ using testing::geometry;
 struct Stage {
   double duration, rate;  // element rate (compression rate for the normal binder)
 };
-// model.md §2.1 schedule (rates in %/s, here used as 1e-3 length/time per %/s) and a short one.
+// docs/model.md §2.1 schedule (rates in %/s, here used as 1e-3 length/time per %/s) and a short one.
 const std::vector<Stage> kDissertationSchedule = {{60, 1e-3}, {30, 0}, {60, -1e-3}, {30, 0},
                                                   {20, 2e-3}, {20, -2e-3}, {30, 0}, {50, -1e-3}};
 const std::vector<Stage> kShortSchedule = {{2, 1e-3}, {1, 0}, {2, -1e-3}, {1, 0}, {1, 2e-3}};
@@ -58,7 +58,7 @@ std::pair<double, double> run_schedule(const BinderConstants& b, bool normal, do
       const ContactResult r = asbal_update(geometry(n, 0.2, 1, 1, v), c, dt, s);
       const double f = normal ? r.fn : -r.fs.dot(t);
       const double expected = closed.at(static_cast<double>(k) * dt, st.rate);
-      if (first) {  // from rest the printed β, γ of model.md §2.1 hold as they stand
+      if (first) {  // from rest the printed β, γ of docs/model.md §2.1 hold as they stand
         const double printed = closed.f.printed(static_cast<double>(k) * dt, 0, st.rate);
         EXPECT_NEAR(expected, printed, 1e-9 * std::abs(printed));
       }
@@ -96,7 +96,7 @@ TEST(ContactBinder, ExactShearMatchesStagedClosedFormAtAnyStep) {
 }
 
 // Held at constant displacement after a ramp, the force relaxes as (Δu/τ) ∫ E(s) ds over the last τ
-// (model.md §2 relaxation modulus); a one-step ramp is the instantaneous step limit, E(t)·Δu.
+// (docs/model.md §2 relaxation modulus); a one-step ramp is the instantaneous step limit, E(t)·Δu.
 TEST(ContactBinder, ExactBinderRelaxesWithTheRelaxationModulus) {
   const BinderConstants b{1e6, 1e6, 1e5, 1e5};
   const BurgersForm f(b.Km, b.Cm, b.Kk, b.Ck);

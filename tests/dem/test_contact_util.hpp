@@ -1,5 +1,5 @@
 // Shared helpers of the contact-law tests: geometry built from a normal and a gap, and the Burgers
-// closed forms of model.md §2 written independently of src/rheology.
+// closed forms of docs/model.md §2 written independently of src/rheology.
 #pragma once
 
 #include <cmath>
@@ -19,7 +19,7 @@ inline ContactGeometry geometry(const Vec3& n, double gap, double ra, double rb,
   return g;
 }
 
-// Burgers element (E1, λ1, E2, λ2) in the p/q form of model.md §2.
+// Burgers element (E1, λ1, E2, λ2) in the p/q form of docs/model.md §2.
 struct BurgersForm {
   double p1, p2, q1, q2, r1, r2, E1;
   BurgersForm(double E1_, double l1, double E2, double l2)
@@ -28,14 +28,14 @@ struct BurgersForm {
     r1 = (p1 + A) / (2 * p2);
     r2 = 1 / (p2 * r1);  // r1 r2 = 1/p2, without the cancellation of (p1 − A)/(2 p2)
   }
-  // model.md §2.1 as printed: σ(t) at constant rate from σ(0) = s0 (its σ̇(0+) is E1·rate).
+  // docs/model.md §2.1 as printed: σ(t) at constant rate from σ(0) = s0 (its σ̇(0+) is E1·rate).
   double printed(double t, double s0, double rate) const {
     const double alpha = q1 * rate;
     const double beta = (s0 * (p2 * r1 * r1 - p1 * r1) + rate * (q1 - q2 * r1)) / (p2 * r1 * (r1 - r2));
     const double gamma = (s0 * (p1 * r2 - p2 * r2 * r2) + rate * (q2 * r2 - q1)) / (p2 * r2 * (r1 - r2));
     return alpha + beta * std::exp(-r1 * t) + gamma * std::exp(-r2 * t);
   }
-  // Relaxation modulus E(t) of model.md §2 and its integral over [t0, t1].
+  // Relaxation modulus E(t) of docs/model.md §2 and its integral over [t0, t1].
   double c1() const { return (q1 - q2 * r1) / (p2 * (r2 - r1)); }
   double c2() const { return -(q1 - q2 * r2) / (p2 * (r2 - r1)); }
   double relaxation(double t) const { return c1() * std::exp(-r1 * t) + c2() * std::exp(-r2 * t); }

@@ -1,7 +1,7 @@
 // Two-sphere quasi-static creep through the whole engine: sphere a is held, sphere b rests on it
 // through a Type II (binder-only) contact and is pressed by a constant load (gravity on b alone).
 // Once inertia has died out, the approach of the centres follows F·J(t) of the Burgers element
-// (model.md §2): J(t) = 1/Km + t/Cm + (1 − exp(−Kk t/Ck))/Kk.
+// (docs/model.md §2): J(t) = 1/Km + t/Cm + (1 − exp(−Kk t/Ck))/Kk.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Averaged quantities (model.md §7): stress of a simple cubic lattice against the analytic tensor,
+// Averaged quantities (docs/model.md §7): stress of a simple cubic lattice against the analytic tensor,
 // a random assembly's stress against an independent contact sum, VMA, coordination number,
 // displacements and rotations since PLOT SAVE.
 #include <gtest/gtest.h>

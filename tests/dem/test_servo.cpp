@@ -1,4 +1,4 @@
-// Servo control (model.md §8) on a bonded elastic network: constant mean stress under imposed axial
+// Servo control (docs/model.md §8) on a bonded elastic network: constant mean stress under imposed axial
 // strain rate, and unconfined compression (S11 = S22 = 0), in the decks' units (mm, s, Pa).
 // The holding tests use mode 1 (proportional): mode 0 is an integral controller (TRUBAL's velocity
 // increment) and hunts on a stiff elastic solid with the decks' gain 5e-8 (observed: S0 swings about

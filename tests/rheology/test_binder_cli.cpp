@@ -66,7 +66,7 @@ Run asbal(const std::string& args) {
 
 const std::string kData = std::string(ASBAL_SOURCE_DIR) + "/data/aab1_frequency_sweep.csv";
 
-// Burgers E* from the ODE coefficients (model.md §2.2), independent of the library.
+// Burgers E* from the ODE coefficients (docs/model.md §2.2), independent of the library.
 std::complex<double> burgers(double E1, double eta1, double E2, double eta2, double w) {
   const double p1 = eta1 / E1 + eta1 / E2 + eta2 / E2, p2 = eta1 * eta2 / (E1 * E2), q1 = eta1, q2 = eta1 * eta2 / E2;
   return std::complex<double>(-q2 * w * w, q1 * w) / std::complex<double>(1.0 - p2 * w * w, p1 * w);
@@ -108,7 +108,7 @@ TEST(BinderCli, BurgersAtAnUnmeasuredTemperatureFromTheMasterCurve) {
 }
 
 TEST(BinderCli, BurgersConvertsGivenTwoMaxwellConstants) {
-  // Appendix G's 25 °C E, V → reference-results.md's 8.72e8, 1.27e8, 1.04e9, 2.90e7 (0.5 %).
+  // Appendix G's 25 °C E, V → the dissertation's printed values 8.72e8, 1.27e8, 1.04e9, 2.90e7 (0.5 %).
   const auto r = asbal("rheology burgers --two-maxwell 428.2e6 120.6e6 443.7e6 6.42e6 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -177,7 +177,7 @@ TEST(BinderCli, TablesWritesItsFilesAndReportsTheDiscrepancies) {
   for (const auto& row : j["table_4_2"])
     if (row["temperature_C"] == 25.0 && row["source"] == "asbal_appendix_g_pace") {
       found = true;
-      EXPECT_NEAR(row["burgers"]["E1_Pa"].get<double>() / 8.72e8, 1.0, 5e-3);  // reference-results.md
+      EXPECT_NEAR(row["burgers"]["E1_Pa"].get<double>() / 8.72e8, 1.0, 5e-3);  // the dissertation's printed values
     }
   EXPECT_TRUE(found);
   EXPECT_THAT(slurp(dir / "table_4_1.csv"), HasSubstr("temperature_C,law,log_a_rel_Td,log_a_rel_25C,printed_rel_25C\n5,WLF,"));

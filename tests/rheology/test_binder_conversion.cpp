@@ -11,7 +11,7 @@
 namespace asbal::rheology {
 namespace {
 
-// Burgers complex modulus from its ODE coefficients (model.md §2.2), written out here independently
+// Burgers complex modulus from its ODE coefficients (docs/model.md §2.2), written out here independently
 // of elements.hpp: E* = (q1 iω − q2 ω²)/(1 + p1 iω − p2 ω²).
 std::complex<double> burgers_from_ode(const Burgers& b, double w) {
   const double p1 = b.eta1 / b.E1 + b.eta1 / b.E2 + b.eta2 / b.E2, p2 = b.eta1 * b.eta2 / (b.E1 * b.E2);
@@ -54,7 +54,7 @@ TEST(BinderConversion, BurgersToTwoMaxwellAndBackIsTheIdentity) {
 
 TEST(BinderConversion, Table42From15To35CelsiusToTwoFigures) {
   // Appendix G's E and V (PACE convention, as the dissertation used them) → the printed Burgers row,
-  // to 2 significant figures (half a unit in the second digit), and reference-results.md's 3 digits.
+  // to 2 significant figures (half a unit in the second digit), and the dissertation's printed values 3 digits.
   const auto rows = aab1::table_4_2_from_appendix_g(Convention::pace);
   const auto& printed = aab1::printed_table_4_2();
   auto two_figures = [](double x, double p) {
@@ -68,7 +68,7 @@ TEST(BinderConversion, Table42From15To35CelsiusToTwoFigures) {
     EXPECT_TRUE(two_figures(b.E2, p.E2)) << rows[i].T_C << " E2 " << b.E2;
     EXPECT_TRUE(two_figures(b.eta2, p.eta2)) << rows[i].T_C << " eta2 " << b.eta2;
   }
-  // reference-results.md (3 figures, ±0.5 in the third).
+  // the dissertation's printed values (3 figures, ±0.5 in the third).
   auto three = [](double x, double r) { return std::abs(x - r) <= 0.5e-2 * std::pow(10.0, std::floor(std::log10(r))) * (1 + 1e-9); };
   EXPECT_TRUE(three(rows[1].burgers.E1, 1.53e9) && three(rows[1].burgers.eta1, 4.12e8) &&
               three(rows[1].burgers.E2, 2.69e9) && three(rows[1].burgers.eta2, 7.18e7));

@@ -1,4 +1,4 @@
-// Christensen–Anderson and CAM master curves (model.md §3) and their fit to shifted isotherms.
+// Christensen–Anderson and CAM master curves (docs/model.md §3) and their fit to shifted isotherms.
 #include <cmath>
 #include <numbers>
 
@@ -26,7 +26,7 @@ TEST(BinderMasterCurve, CrossoverIsFortyFiveDegreesAndDefinesR) {
 TEST(BinderMasterCurve, PrintedAab1AtTenHertzMatchesHandComputation) {
   // By hand: v = log2/1.76 = 0.171040, (ωc/ω)^v = (0.010715/62.8319)^v = 0.226717,
   // |G*| = 8.91e8 × 1.226717^(−5.84662) = 2.69786e8 Pa, δ = 90/(1 + 1/0.226717) = 16.6336°.
-  // reference-results.md: 270 MPa and 16.6° (the data say 112 MPa, 21.3°).
+  // the dissertation's printed values: 270 MPa and 16.6° (the data say 112 MPa, 21.3°).
   const auto ca = aab1::printed_master_curve();
   EXPECT_NEAR(ca.G_star(kTwoPi * 10.0), 2.697857e8, 2e2);  // 1e-6 relative
   EXPECT_NEAR(ca.phase_deg(kTwoPi * 10.0), 16.63363, 1e-5);

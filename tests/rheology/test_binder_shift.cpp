@@ -1,4 +1,4 @@
-// Shift factors: WLF above Td, Arrhenius below (model.md §3), and Table 4.1.
+// Shift factors: WLF above Td, Arrhenius below (docs/model.md §3), and Table 4.1.
 #include <cmath>
 #include <numbers>
 
@@ -12,7 +12,7 @@ namespace {
 
 TEST(BinderShift, Table41ToThePrintedDigits) {
   const auto law = aab1::shift_law();
-  // reference-results.md "Exact": 2.50, 1.15, 0, −0.98 (printed 2.5, 1.1, 0.0, −1.0); ±0.005.
+  // the dissertation's printed values "Exact": 2.50, 1.15, 0, −0.98 (printed 2.5, 1.1, 0.0, −1.0); ±0.005.
   EXPECT_NEAR(law.log_shift(5.0, 25.0), 2.50, 0.005);
   EXPECT_NEAR(law.log_shift(15.0, 25.0), 1.15, 0.005);
   EXPECT_EQ(law.log_shift(25.0, 25.0), 0.0);

@@ -1,4 +1,4 @@
-// Closed forms of the Chapter 2 elements against model.md's printed formulas, each other and limits.
+// Closed forms of the Chapter 2 elements against docs/model.md's printed formulas, each other and limits.
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -15,7 +15,7 @@ namespace {
 
 const r::Burgers& burgers_set(int i) { return std::get<r::Burgers>(r::table_2_1_sets()[6 + i].element); }
 
-// model.md §2.1 exactly as printed: r1, r2 from A = sqrt|p1² − 4p2|, then α, β, γ.
+// docs/model.md §2.1 exactly as printed: r1, r2 from A = sqrt|p1² − 4p2|, then α, β, γ.
 double printed_stress(const r::Burgers& b, double t, double s0, double rate) {
   const double p1 = b.p1(), p2 = b.p2(), q1 = b.q1(), q2 = b.q2();
   const double A = std::sqrt(std::abs(p1 * p1 - 4 * p2));
@@ -53,7 +53,7 @@ TEST(Elements, BurgersStressMatchesPrintedAlphaBetaGamma) {
     const double scale = s0 + b.q1() * rate;
     for (double t : {0.0, 1e-5, 1e-4, 1e-3, 0.1, 1.0, 10.0, 60.0})
       EXPECT_NEAR(b.stress_at(t, s0, rate), printed_stress(b, t, s0, rate), 1e-10 * scale) << "set " << i << " t " << t;
-    // σ(0) = σ0 and σ̇(0+) = E1 ε̇0 (model.md check).
+    // σ(0) = σ0 and σ̇(0+) = E1 ε̇0 (docs/model.md §2.1 check).
     EXPECT_DOUBLE_EQ(b.stress_at(0, s0, rate), s0);
     EXPECT_NEAR(b.stress_rate_at(0, s0, rate, b.E1 * rate), b.E1 * rate, 1e-12 * b.E1 * rate);
   }

@@ -198,7 +198,7 @@ TEST(Schedule, BadFilesNameFileAndLine) {
 }
 
 TEST(Schedule, DissertationChainingRestartsEachStageFromStressAlone) {
-  // Independent chaining of model.md §2.1 (σ̇(0+) = E1 ε̇0 at every stage): equal to 1e-9 of the
+  // Independent chaining of docs/model.md §2.1 (σ̇(0+) = E1 ε̇0 at every stage): equal to 1e-9 of the
   // peak; it differs from the element's true response by more than 1 % of the peak for Burgers (1)
   // (about 10 %, the Kelvin state it forgets), and not at all for Maxwell (1e-9).
   const auto sch = r::dissertation_schedule();

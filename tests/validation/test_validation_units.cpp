@@ -54,8 +54,8 @@ TEST(ValidationPlan, EveryDeckParses) {
   }
 }
 
-// Table 4.2 (reference-results.md, exact rows): 2PM → Burgers from Appendix G at 15, 25, 35 °C, to the
-// printed 3 digits of reference-results (1 %: the CSV sweep rounds |G*| and δ as Appendix G prints them).
+// Table 4.2 (the dissertation's printed values, exact rows): 2PM → Burgers from Appendix G at 15, 25, 35 °C, to the
+// printed 3 digits of the printed values (1 %: the CSV sweep rounds |G*| and δ as Appendix G prints them).
 TEST(ValidationTemperature, InputsReproduceTable42AndTheStatedCohesionAndExpansion) {
   const auto sweep = rheology::read_sweep_file(std::string(ASBAL_SOURCE_DIR) + "/data/aab1_frequency_sweep.csv");
   struct Want {
