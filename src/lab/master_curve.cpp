@@ -6,7 +6,8 @@
 #include <stdexcept>
 
 #include <fmt/core.h>
-#include <nlopt.hpp>
+
+#include "rheology/minimize.hpp"
 
 namespace asbal::lab {
 
@@ -42,36 +43,19 @@ SigmoidFit fit_sigmoid(const std::vector<ModulusPoint>& pts, double Tref_C) {
   std::vector<double> x = {lo - 0.5, hi - lo + 1.0, -0.5, -0.5};
   for (std::size_t i = 0; i < nT; ++i)
     if (i != iref) x.push_back(-0.1 * (fit.temperatures_C[i] - Tref_C));
-  struct Ctx {
-    const std::vector<ModulusPoint>* pts;
-    std::size_t iref;
-    std::function<std::size_t(double)> index;
-  } ctx{&pts, iref, index};
   auto shift_of = [](const double* xx, std::size_t i, std::size_t ir) { return i == ir ? 0.0 : xx[4 + (i < ir ? i : i - 1)]; };
-  nlopt::opt o(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-  o.set_min_objective(
-      [](unsigned, const double* xx, double*, void* d) {
-        const auto* c = static_cast<const Ctx*>(d);
+  rheology::minimize_bobyqa(
+      x,
+      [&](const double* xx) {
         const Sigmoid s{xx[0], xx[1], xx[2], xx[3]};
         double sse = 0;
-        for (const auto& p : *c->pts) {
-          const std::size_t i = c->index(p.T_C);
-          const double sh = i == c->iref ? 0.0 : xx[4 + (i < c->iref ? i : i - 1)];
-          const double r = s.log10_E(std::log10(p.f_Hz) + sh) - std::log10(p.E_star);
+        for (const auto& p : pts) {
+          const double r = s.log10_E(std::log10(p.f_Hz) + shift_of(xx, index(p.T_C), iref)) - std::log10(p.E_star);
           sse += r * r;
         }
         return sse;
       },
-      &ctx);
-  o.set_xtol_rel(1e-12);
-  o.set_ftol_rel(1e-15);
-  o.set_maxeval(40000);
-  o.set_initial_step(std::vector<double>(x.size(), 0.3));
-  double f = 0;
-  try {
-    o.optimize(x, f);
-  } catch (const nlopt::roundoff_limited&) {
-  }
+      {0.3, 1e-12, 0, 1e-15, 40000});
   fit.curve = {x[0], x[1], x[2], x[3]};
   for (std::size_t i = 0; i < nT; ++i) fit.log_shifts.push_back(shift_of(x.data(), i, iref));
   double s2 = 0, r2 = 0;

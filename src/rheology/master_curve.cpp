@@ -5,7 +5,8 @@
 #include <stdexcept>
 
 #include <fmt/core.h>
-#include <nlopt.hpp>
+
+#include "rheology/minimize.hpp"
 
 namespace asbal::rheology {
 
@@ -117,22 +118,8 @@ MasterCurveFit fit_master_curve(const SweepData& data, const ShiftLaw& law, doub
     for (std::size_t i = 0; i < prob.law_shifts.size(); ++i)
       if (i != prob.ref_index) x.push_back(prob.law_shifts[i]);
 
-  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-  opt.set_min_objective(
-      [](unsigned n, const double* xx, double*, void* d) {
-        auto* pr = static_cast<FitProblem*>(d);
-        return pr->objective(std::vector<double>(xx, xx + n));
-      },
-      &prob);
-  opt.set_xtol_rel(1e-12);
-  opt.set_ftol_rel(1e-15);
-  opt.set_maxeval(20000);
-  opt.set_initial_step(std::vector<double>(x.size(), 0.3));
-  double f = 0.0;
-  try {
-    opt.optimize(x, f);
-  } catch (const nlopt::roundoff_limited&) {
-  }
+  minimize_bobyqa(x, [&](const double* xx) { return prob.objective(std::vector<double>(xx, xx + x.size())); },
+                  {0.3, 1e-12, 0, 1e-15, 20000});
 
   MasterCurveFit fit{kind, prob.curve(x), Tref_C, {}, prob.shifts(x), 0.0, 0.0, prob.evaluations};
   for (const auto& iso : data.isotherms) fit.temperatures_C.push_back(iso.temperature_C);

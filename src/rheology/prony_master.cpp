@@ -8,7 +8,8 @@
 
 #include <Eigen/Dense>
 #include <fmt/core.h>
-#include <nlopt.hpp>
+
+#include "rheology/minimize.hpp"
 
 namespace asbal::rheology {
 
@@ -178,29 +179,9 @@ PronyMasterFit fit_prony_master_free_shifts(const SweepData& data, const ShiftLa
   std::vector<double> x;
   for (std::size_t i = 0; i < shifts.size(); ++i)
     if (i != ref) x.push_back(shifts[i]);
-  struct Ctx {
-    const SweepData* data;
-    const std::vector<double>* tau;
-    const PronyMasterOptions* opt;
-    std::function<std::vector<double>(const double*)> expand;
-  } ctx{&data, &tau, &opt, expand};
-  if (!x.empty()) {
-    nlopt::opt o(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-    o.set_min_objective(
-        [](unsigned, const double* xx, double*, void* d) {
-          const auto* c = static_cast<const Ctx*>(d);
-          return fit_fixed_times(*c->data, c->expand(xx), *c->tau, *c->opt).second;
-        },
-        &ctx);
-    o.set_xtol_abs(1e-6);
-    o.set_maxeval(4000);
-    o.set_initial_step(std::vector<double>(x.size(), 0.2));
-    double f = 0;
-    try {
-      o.optimize(x, f);
-    } catch (const nlopt::roundoff_limited&) {
-    }
-  }
+  if (!x.empty())
+    minimize_bobyqa(x, [&](const double* xx) { return fit_fixed_times(data, expand(xx), tau, opt).second; },
+                    {0.2, 0, 1e-6, 0, 4000});
   shifts = expand(x.data());
   PronyMasterFit out{fit_fixed_times(data, shifts, tau, opt).first, {}};
   out.law.kind = ShiftKind::free;
