@@ -40,6 +40,23 @@ class ElasticLaw : public ContactLaw {
 // A bonded elastic network: every pair found in range keeps a normal spring of rest gap = its gap
 // when found (tension allowed; the law's own history column "rest_gap") and an incremental shear
 // spring. An elastic solid for servo tests.
+// A bonded spring about a rest gap: normal force kn·(rest gap − gap) (tension too), an incremental
+// shear spring kept tangent.
+inline ContactResult bonded_spring(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                                   double rest_gap) {
+  ContactResult r;
+  r.type = ContactType::TypeI;
+  r.fn = c.kn * (rest_gap - g.gap);
+  const Vec3 vt = g.rel_velocity - g.rel_velocity.dot(g.normal) * g.normal;
+  s.fs_agg -= c.ks * vt * dt;
+  s.fs_agg -= s.fs_agg.dot(g.normal) * g.normal;
+  r.fs = s.fs_agg;
+  r.force_on_b = r.fn * g.normal + r.fs;
+  r.torque_a = g.ra * r.fs.cross(g.normal);
+  r.torque_b = g.rb * r.fs.cross(g.normal);
+  return r;
+}
+
 class BondedLaw : public ContactLaw {
  public:
   std::string name() const override { return "test-bonded"; }
@@ -53,17 +70,7 @@ class BondedLaw : public ContactLaw {
       *rest_gap = g.gap;
       s.last_type = ContactType::TypeI;
     }
-    ContactResult r;
-    r.type = ContactType::TypeI;
-    r.fn = c.kn * (*rest_gap - g.gap);
-    const Vec3 vt = g.rel_velocity - g.rel_velocity.dot(g.normal) * g.normal;
-    s.fs_agg -= c.ks * vt * dt;
-    s.fs_agg -= s.fs_agg.dot(g.normal) * g.normal;
-    r.fs = s.fs_agg;
-    r.force_on_b = r.fn * g.normal + r.fs;
-    r.torque_a = g.ra * r.fs.cross(g.normal);
-    r.torque_b = g.rb * r.fs.cross(g.normal);
-    return r;
+    return bonded_spring(g, c, dt, s, *rest_gap);
   }
 };
 

@@ -39,17 +39,7 @@ class TwoColumnLaw : public ContactLaw {
                                double* h) const override {
     if (h[1] == 0) h[0] = g.gap;  // a new contact
     h[1] += 1;
-    ContactResult r;
-    r.type = ContactType::TypeI;
-    r.fn = c.kn * (h[0] - g.gap);
-    const Vec3 vt = g.rel_velocity - g.rel_velocity.dot(g.normal) * g.normal;
-    s.fs_agg -= c.ks * vt * dt;
-    s.fs_agg -= s.fs_agg.dot(g.normal) * g.normal;
-    r.fs = s.fs_agg;
-    r.force_on_b = r.fn * g.normal + r.fs;
-    r.torque_a = g.ra * r.fs.cross(g.normal);
-    r.torque_b = g.rb * r.fs.cross(g.normal);
-    return r;
+    return testing::bonded_spring(g, c, dt, s, h[0]);
   }
 
  private:
