@@ -14,7 +14,8 @@ namespace asbal::python {
 py::dict measurement_dict(const dem::Measurement& m) {
   // Read back from the CSV row itself, so the names and the values are the CSV's.
   static const std::unordered_set<std::string> integers = {"cycle", "n_type1", "n_type2", "n_contacts", "n_force",
-                                                           "n_sliding"};
+                                                           "n_sliding", "bonds_intact", "bonds_softening",
+                                                           "bonds_broken"};
   const std::string row = deck::csv_row(m, 0);
   py::dict d;
   std::size_t at = 0;

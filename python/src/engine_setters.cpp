@@ -202,6 +202,14 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
       const bool b = py::isinstance<py::str>(on) ? keyword(C::Tension, on.cast<std::string>()) == "ON" : on.cast<bool>();
       e.engine.set_binder_tension(b);
     }, py::arg("on"), "TENSION ON|OFF (or True/False): binder contacts carry tension.");
+  c.def("bond", [](E& e, double strength, double softening) {
+      check(C::Bond, {strength, softening});
+      if (strength > 0 && !e.engine.settings().binder_tension)
+        throw std::invalid_argument("BOND: a tensile strength needs binder tension; call tension(True) first");
+      e.engine.set_bond(strength, softening);
+    }, py::arg("strength"), py::arg("softening"),
+    "BOND strength softening: binder bridges break at strength (Pa, on the binder area) after softening "
+    "over `softening` (mm); needs tension(True).");
   c.def("seed", [](E& e, long n) {
       check(C::Seed, {double(n)});
       e.check_no_views("SEED");

@@ -97,6 +97,7 @@ std::vector<CommandSpec> build_table() {
       {C::Seed, "SEED", "SEE", {all({cnt("n")})}, "n"},
       {C::Paraview, "PARAVIEW", "PARA", {all({cnt("interval")})}, "interval (cycles; 0 = off)"},
       {C::Series, "SERIES", "SER", {all({cnt("interval")})}, "interval (cycles; 0 = at PRINT only)"},
+      {C::Bond, "BOND", "BOND", {all({r("strength"), r("softening")})}, "strength softening"},
   };
   return t;
 }

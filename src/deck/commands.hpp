@@ -17,7 +17,7 @@ enum class CommandId {
   Fraction, Gravity, Grid, Cycle, Gain, Mode, Fix, Zero, Print, Window, Probe, Plot, Save,
   Restart, New, Reset, Log, Iset, Rset, Wall, TwoD, Stop,
   // extensions of this project (docs/deck.md)
-  Binder, Constants, Tension, Seed, Paraview, Series,
+  Binder, Constants, Tension, Seed, Paraview, Series, Bond,
   Count_  // number of commands
 };
 inline constexpr int command_count = static_cast<int>(CommandId::Count_);

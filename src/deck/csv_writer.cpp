@@ -51,6 +51,9 @@ constexpr CsvColumn kColumns[] = {
     {"deck_line", "-", "deck line of the command that wrote the row (0: end of run or SERIES)"},
     {"qs", "Pa", "signed deviatoric stress s33-(s11+s22)/2 (negative in axial compression)"},
     {"zero_cycle", "-", "cycle of the last ZERO STRAIN, from which the strains count (0: START)"},
+    {"bonds_intact", "-", "BOND: binder bridges in contact range that are intact (0 without BOND)"},
+    {"bonds_softening", "-", "BOND: bridges softening beyond their strength"},
+    {"bonds_broken", "-", "BOND: broken bridges still in contact range (a pair that leaves range forgets)"},
 };
 
 }  // namespace
@@ -69,12 +72,12 @@ std::string csv_header() {
 std::string csv_row(const dem::Measurement& m, int deck_line, long zero_cycle) {
   return fmt::format(
       "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},"
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
       m.cycle, m.time, m.lx, m.ly, m.lz, m.e11, m.e22, m.e33, m.ev, m.ed, m.s11, m.s22, m.s33, m.s12,
       m.s23, m.s31, m.s0, m.q, m.sp1, m.sp2, m.sp3, m.vma, m.coord, m.n_type1, m.n_type2,
       m.sliding_fraction, m.kinetic_energy, m.dt, m.n_contacts, m.n_force, m.n_sliding, m.s1ms2,
       m.ed11, m.ed22, m.ed33, m.ed12, m.max_rel_disp, m.max_rotation_deg, m.max_overlap_ratio,
-      deck_line, m.q_signed, zero_cycle);
+      deck_line, m.q_signed, zero_cycle, m.n_bond_intact, m.n_bond_softening, m.n_bond_broken);
 }
 
 std::string csv_schema_json(const std::string& csv_file_name) {

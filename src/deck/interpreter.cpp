@@ -349,7 +349,18 @@ void do_binder(S& s, const Command& c) {
 void do_constants(S& s, const Command& c) {
   s.eng().set_constants_mode(c.words[0] == "FILM" ? dem::ConstantsMode::FromBinderFilm : dem::ConstantsMode::AsGiven);
 }
-void do_tension(S& s, const Command& c) { s.eng().set_binder_tension(c.words[0] == "ON"); }
+void do_tension(S& s, const Command& c) {
+  const bool on = c.words[0] == "ON";
+  if (!on && s.eng().settings().bond_strength > 0)
+    throw std::invalid_argument("TENSION OFF: BOND has given the binder a tensile strength, which needs TENSION ON "
+                                "(give BOND 0 0 first)");
+  s.eng().set_binder_tension(on);
+}
+void do_bond(S& s, const Command& c) {
+  if (c.real(0) > 0 && !s.eng().settings().binder_tension)
+    throw std::invalid_argument("BOND: a tensile strength needs binder tension; give TENSION ON before BOND");
+  s.eng().set_bond(c.real(0), c.real(1));
+}
 void do_seed(S& s, const Command& c) { s.eng().set_seed(static_cast<std::uint64_t>(c.integer(0))); }
 void do_paraview(S& s, const Command& c) {
   s.paraview_every = c.integer(0);
@@ -376,6 +387,7 @@ constexpr Binding kHandlers[] = {
     {CommandId::Wall, do_refused},      {CommandId::TwoD, do_twod},         {CommandId::Stop, do_stop},
     {CommandId::Binder, do_binder},     {CommandId::Constants, do_constants}, {CommandId::Tension, do_tension},
     {CommandId::Seed, do_seed},         {CommandId::Paraview, do_paraview}, {CommandId::Series, do_series},
+    {CommandId::Bond, do_bond},
 };
 static_assert(std::size(kHandlers) == command_count, "every command needs an engine binding");
 constexpr bool bindings_in_order() {

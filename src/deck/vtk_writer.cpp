@@ -94,6 +94,7 @@ std::string contacts_vtp(const dem::Particles& p, const std::vector<dem::Contact
   });
   d.array<double>("gap", 1, n, [&](long i, int) { return c[i].gap; });
   d.array<std::int32_t>("sliding", 1, n, [&](long i, int) { return c[i].sliding ? 1 : 0; });
+  d.array<std::int32_t>("bond", 1, n, [&](long i, int) { return c[i].bond; });
   d.xml += "</CellData>\n<Points>\n";
   // each contact from a's centre to the centre of b's nearest image, so lines never span the cell
   d.array<double>("position", 3, 2 * n, [&](long j, int k) {

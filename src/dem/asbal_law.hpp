@@ -43,13 +43,27 @@ inline void binder_elements(const PairConstants& c, const law::BinderStep& en, c
     binder_elements<false>(en, es, vn, vt, s);
 }
 
-inline void clear_forces(ContactState& s) {
-  s.fn_agg = 0;
-  s.fs_agg.setZero();
+inline void clear_binder(ContactState& s) {
   s.fn_bind = 0;
   s.uk_n = 0;
   s.fs_bind.setZero();
   s.uk_s.setZero();
+}
+
+// BOND: the binder's tension capped while the bridge softens, the binder gone once it has broken.
+inline void bond(const PairConstants& c, const ContactGeometry& g, ContactState& s) {
+  const double ft = c.bond_strength * binder_area(g.ra, g.rb, c.lmin);
+  const double factor = law::bond_factor(s.bond, s.fn_bind, g.gap, ft, c.bond_softening);
+  if (s.bond.stage == law::kBondBroken)
+    clear_binder(s);
+  else
+    s.fn_bind *= factor;
+}
+
+inline void clear_forces(ContactState& s) {
+  s.fn_agg = 0;
+  s.fs_agg.setZero();
+  clear_binder(s);
 }
 
 }  // namespace law_detail
@@ -121,6 +135,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     else
       binder_elements(c, binder_step(c.binder_n, c.integration, dt), binder_step(c.binder_s, c.integration, dt), vn,
                       vt, s);
+    if (c.bond_strength > 0) bond(c, g, s);
     r.fn = s.fn_agg + s.fn_bind;
   } else {
     r.fn = s.fn_agg;

@@ -42,8 +42,9 @@ ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairCon
     k.normal += a.normal;
     k.tangential += a.tangential;
   }
-  if (c.binder_n.active()) k.normal += law::binder_stiffness(c.binder_n.burgers(), exact, dt, omega);
-  if (c.binder_s.active()) k.tangential += law::binder_stiffness(c.binder_s.burgers(), exact, dt, omega);
+  const bool bridge = s.bond.stage != law::kBondBroken;  // a broken bond has no binder
+  if (bridge && c.binder_n.active()) k.normal += law::binder_stiffness(c.binder_n.burgers(), exact, dt, omega);
+  if (bridge && c.binder_s.active()) k.tangential += law::binder_stiffness(c.binder_s.burgers(), exact, dt, omega);
   if (sliding) k.tangential = 0;
   return k;
 }

@@ -29,6 +29,7 @@
 
 #include "dem/contact_areas.hpp"
 #include "dem/law/binder_element.hpp"
+#include "dem/law/bond.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -84,6 +85,8 @@ struct LawConstants {
   double lmin = 0;                  // twice the coating thickness (COHESION dmin)
   HertzConstants hertz;             // replaces kn, ks when enabled
   bool binder_tension = false;      // extension: keep binder tension instead of ASBAL's no-tension reset
+  double bond_strength = 0;         // BOND: binder tensile strength, stress on A_pap (0: no strength)
+  double bond_softening = 0;        // BOND: separation over which a bond softens to nothing, length
   BinderIntegration integration = BinderIntegration::Exact;
   bool operator==(const LawConstants&) const = default;
 };
@@ -121,6 +124,7 @@ struct ContactState {
   Vec3 uk_s = Vec3::Zero();          // binder Kelvin displacement, shear (exact integration)
   Vec3 last_normal = Vec3::Zero();   // normal of the previous update (for the shear-force rotation)
   ContactType last_type = ContactType::None;  // type at the previous update (Type I entry starts the spring)
+  law::Bond bond;                    // the binder bridge's stage (BOND; intact otherwise)
 };
 
 // The result of one update, for the engine to apply and to measure.

@@ -9,6 +9,15 @@
 
 namespace asbal::dem {
 
+// −1 where the pair has no binder bridge that can break, else the bond's stage.
+int Engine::Impl::bond_view(int a, int b, const law::Bond& h) const {
+  if (!(s.set.bond_strength > 0)) return -1;
+  const SurfacePair& sp = s.set.pairs[s.p.surf_type[a] - 1][s.p.surf_type[b] - 1];
+  const bool binder = BinderConstants{sp.bn.E1, sp.bn.eta1, sp.bn.E2, sp.bn.eta2}.active() ||
+                      BinderConstants{sp.bs.E1, sp.bs.eta1, sp.bs.E2, sp.bs.eta2}.active();
+  return binder ? static_cast<int>(h.stage) : -1;
+}
+
 // The same sums the pair loop formed: fn and fs of the law's result, force_on_b with damping.
 ContactView Engine::Impl::store_view(int a, int k) const {
   const AggregateHistory h = store.agg.get(k);
@@ -20,6 +29,9 @@ ContactView Engine::Impl::store_view(int a, int k) const {
   v.gap = h.distance - (s.p.radius[v.a] + s.p.radius[v.b]);
   v.type = store.type(k);
   v.sliding = (store.flag[k] & kSliding) != 0;
+  v.bond = bond_view(v.a, v.b, !store.law_state.empty() ? store.law_state[k].bond
+                               : !store.bond.empty()    ? store.bond.get(k)
+                                                        : law::Bond{});
   if (!store.law_out.empty()) {
     v.fn = store.law_out[k].fn;
     v.fs = store.law_out[k].fs;
@@ -49,6 +61,7 @@ ContactView Engine::Impl::list_view(int i) const {
   v.force_on_b = c.force_on_b[i];
   v.type = static_cast<ContactType>(c.type[i]);
   v.sliding = c.sliding[i] != 0;
+  v.bond = bond_view(v.a, v.b, i < static_cast<int>(c.state.size()) ? c.state[i].bond : law::Bond{});
   return v;
 }
 

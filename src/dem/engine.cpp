@@ -210,6 +210,14 @@ void Engine::set_constants_mode(ConstantsMode m) {
   impl_->s.set.constants_mode = m;
 }
 void Engine::set_binder_tension(bool on) { impl_->s.set.binder_tension = on; }
+void Engine::set_bond(double strength, double softening) {
+  if (!(strength >= 0 && std::isfinite(strength)))
+    throw std::invalid_argument(fmt::format("BOND: strength {:g} must be finite and >= 0", strength));
+  if (!(softening >= 0 && std::isfinite(softening)))
+    throw std::invalid_argument(fmt::format("BOND: softening separation {:g} must be finite and >= 0", softening));
+  impl_->s.set.bond_strength = strength;
+  impl_->s.set.bond_softening = softening;
+}
 void Engine::set_contact_law(const std::string& name) {
   impl_->release_store();  // the built-in law and others keep different histories
   impl_->law = make_contact_law(name);

@@ -75,6 +75,7 @@ struct Measurement {
   long n_force = 0;                    // force-carrying contacts
   long n_type1 = 0, n_type2 = 0;       // Type I (dry) and Type II (asphalt) contacts
   long n_sliding = 0;
+  long n_bond_intact = 0, n_bond_softening = 0, n_bond_broken = 0;  // BOND: bridges by stage (contacts in range)
   double sliding_fraction = 0;         // sliding / force-carrying contacts (0 if none)
   double kinetic_energy = 0;           // of the fluctuating translational and rotational velocities
   double max_rel_disp = 0;             // largest |displacement| since PLOT SAVE, relative to the affine field
@@ -93,6 +94,7 @@ struct ContactView {
   Vec3 force_on_b = Vec3::Zero();      // total, damping included
   ContactType type = ContactType::None;
   bool sliding = false;
+  int bond = -1;                       // BOND: 0 intact, 1 softening, 2 broken; −1 no bridge that can break
 };
 
 // What the engine accepts, so that the memory and time a run takes are bounded by its input.
@@ -162,6 +164,10 @@ class Engine {
   void set_binder_integration(BinderIntegration b);   // default Exact
   void set_constants_mode(ConstantsMode m);            // default AsGiven
   void set_binder_tension(bool on);                    // default off (ASBAL)
+  // BOND: a binder bridge whose tension reaches strength × A_pap (stress × area) softens to nothing
+  // over `softening` (length; 0: it breaks at once) and is then broken (docs/model.md §4.5). Needs
+  // binder tension (cycle() refuses a strength without it). strength 0: bonds never break.
+  void set_bond(double strength, double softening);
   void set_contact_law(const std::string& name);       // default "asbal"; see contact_law_names()
   void set_contact_law(std::shared_ptr<const ContactLaw> law);  // a custom law (tests)
   void set_threads(int n);                             // 1..kMaxThreads; results do not depend on it

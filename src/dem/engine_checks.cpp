@@ -35,6 +35,8 @@ void Engine::Impl::check_cycle_start(double dt, const ServoTargets& t) const {
           "CYCLE: the strain rate {} = {:g} strains the cell by {:g} a cycle (time step {:g}); expected at most {:g} "
           "(lower the GRID rate)",
           kRateNames[k], s.rate[k], strain_per_cycle(s.rate, k, dt), dt, kMaxStrainPerCycle));
+  if (s.set.bond_strength > 0 && !s.set.binder_tension)
+    throw std::invalid_argument("CYCLE: BOND gives the binder a tensile strength, which needs binder tension: TENSION ON");
   const Vec3& L = s.cell;
   if (!(diameter_max < L.minCoeff()))
     throw std::invalid_argument(fmt::format("CYCLE: a sphere of diameter {:g} does not fit the cell {:g} x {:g} x {:g} "

@@ -115,6 +115,7 @@ struct Engine::Impl {
   void for_each_contact(F&& f) const;  // f(const ContactView&) in contact order
   ContactView store_view(int a, int k) const;
   ContactView list_view(int i) const;
+  int bond_view(int a, int b, const law::Bond& h) const;  // ContactView::bond
   void index_contacts() const;       // contact_pair
   Contacts contact_list() const;     // with histories, for capture()
   void release_store();              // s.c ← the store (before a restore-like change)

@@ -119,6 +119,7 @@ void Engine::Impl::contact_forces(double dt) {
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
+  set_bond_history(store, binder_active && s.set.bond_strength > 0 && !generic);
   if (generic) {  // the law's own history columns (present from the first list built under it)
     const int w = static_cast<int>(law->history_columns().size());
     if (store.history_width != w || store.law_history.size() != store.b.size() * static_cast<std::size_t>(w)) {

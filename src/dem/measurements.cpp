@@ -64,6 +64,9 @@ Measurement Engine::measure() const {
     if (c.type == ContactType::TypeI) ++m.n_type1;
     if (c.type == ContactType::TypeII) ++m.n_type2;
     if (carries && c.sliding) ++m.n_sliding;
+    m.n_bond_intact += c.bond == law::kBondIntact;
+    m.n_bond_softening += c.bond == law::kBondSoftening;
+    m.n_bond_broken += c.bond == law::kBondBroken;
     const double rmin = std::min(p.radius[c.a], p.radius[c.b]);
     m.max_overlap_ratio = std::max(m.max_overlap_ratio, -c.gap / rmin);
   });

@@ -38,6 +38,8 @@ void Engine::Impl::prepare() {
           c.coh_a = sp.coh_a;
           c.lmin = sp.lmin;
           c.binder_tension = st.binder_tension;
+          c.bond_strength = st.bond_strength;
+          c.bond_softening = st.bond_softening;
           c.integration = st.integration;
           if (st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0) {
             const double area = binder_area(A.radius, B.radius, sp.lmin);
@@ -54,9 +56,9 @@ void Engine::Impl::prepare() {
           }
           binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
           if (!(surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])) continue;
-          // the vector lanes: one set of constants for every pair type present, without Hertz
+          // the vector lanes: one set of constants for every pair type present, without Hertz or bonds
           const LawConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
-          lanes = lanes && !c.hertz.enabled && static_cast<const LawConstants&>(c) == e;
+          lanes = lanes && !c.hertz.enabled && c.bond_strength == 0 && static_cast<const LawConstants&>(c) == e;
           if (lane_pair < 0) lane_pair = pair_index(sa, sb, za, zb);
           if (step > 0) dem::prepare(c, step);
         }

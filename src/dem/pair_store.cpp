@@ -23,6 +23,7 @@ ContactState PairStore::state(int k) const {
     s.fs_bind = bh.fs;
     s.uk_s = bh.uk_s;
   }
+  if (!bond.empty()) s.bond = bond.get(k);
   s.last_normal = h.normal;
   s.last_type = t;
   return s;
@@ -35,16 +36,18 @@ void PairStore::set_state(int k, const ContactState& s) {
   }
   agg.set_force(k, s.fn_agg, s.fs_agg);
   if (!binder.empty()) binder.set(k, {s.fn_bind, s.uk_n, s.fs_bind, s.uk_s});
+  if (!bond.empty()) bond.set(k, s.bond);
 }
 
 namespace {
 
-void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic) {
+void resize(PairStore& s, std::size_t n, bool binder, bool bond, bool damping, bool generic) {
   s.a.resize(n);
   s.b.resize(n);
   s.flag.assign(n, 0);
   s.agg.assign(n);
   s.binder.assign(binder ? n : 0);
+  s.bond.assign(bond ? n : 0);
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
   s.law_out.assign(generic ? n : 0, LawOutput{});
@@ -110,7 +113,8 @@ void rebuild(PairStore& store, PairList& pairs, int np, int threads) {
   remap(store.flag, store.spare_flag, from, n, threads);
   for (auto* v : {&store.agg.fn, &store.agg.fsx, &store.agg.fsy, &store.agg.fsz, &store.agg.nx, &store.agg.ny,
                   &store.agg.nz, &store.agg.distance, &store.binder.fn, &store.binder.uk, &store.binder.fsx,
-                  &store.binder.fsy, &store.binder.fsz, &store.binder.ukx, &store.binder.uky, &store.binder.ukz})
+                  &store.binder.fsy, &store.binder.fsz, &store.binder.ukx, &store.binder.uky, &store.binder.ukz,
+                  &store.bond.stage, &store.bond.gap0, &store.bond.damage})
     remap(*v, store.spare, from, n, threads);
   store.damping = {};  // a record, not history: made anew on the next recording cycle
   LargeVector<ContactState> states;
@@ -123,13 +127,15 @@ void rebuild(PairStore& store, PairList& pairs, int np, int threads) {
 }
 
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old) {
-  bool binder = false;
-  for (const ContactState& s : old.state)
+  bool binder = false, bond = false;
+  for (const ContactState& s : old.state) {
     binder = binder || s.fn_bind != 0 || s.uk_n != 0 || s.fs_bind.squaredNorm() != 0 || s.uk_s.squaredNorm() != 0;
+    bond = bond || s.bond.stage != law::kBondIntact;
+  }
   store.history_width = static_cast<int>(old.history_names.size());
   if (old.history.size() != old.a.size() * old.history_names.size())
     throw std::invalid_argument("contact list: the history columns do not match the contacts in number");
-  resize(store, pairs.size(), binder, false, generic);
+  resize(store, pairs.size(), binder, bond, false, generic);
   std::copy(pairs.a.begin(), pairs.a.end(), store.a.begin());
   std::copy(pairs.b.begin(), pairs.b.end(), store.b.begin());
   shape(store, np);
@@ -154,6 +160,11 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
 void set_binder_history(PairStore& store, bool on) {
   if (on && store.binder.empty()) store.binder.assign(store.b.size());
   if (!on) store.binder.clear();
+}
+
+void set_bond_history(PairStore& store, bool on) {
+  if (on && store.bond.empty()) store.bond.assign(store.b.size());
+  if (!on) store.bond.clear();
 }
 
 void set_damping_record(PairStore& store, bool on) {

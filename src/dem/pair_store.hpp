@@ -92,6 +92,25 @@ struct BinderArrays {
   }
 };
 
+// The bonds' history (law::Bond) per pair, as separate arrays (empty unless bonds can break).
+struct BondArrays {
+  LargeVector<double> stage, gap0, damage;
+
+  bool empty() const { return stage.empty(); }
+  law::Bond get(int k) const { return {stage[k], gap0[k], damage[k]}; }
+  void set(int k, const law::Bond& h) {
+    stage[k] = h.stage;
+    gap0[k] = h.gap0;
+    damage[k] = h.damage;
+  }
+  void assign(std::size_t n) {
+    for (auto* v : {&stage, &gap0, &damage}) v->assign(n, 0.0);
+  }
+  void clear() {
+    for (auto* v : {&stage, &gap0, &damage}) *v = {};
+  }
+};
+
 struct PairStore {
   LargeVector<int> first;            // pairs of particle a are [first[a], first[a + 1])
   LargeVector<int> a;                // a of each pair
@@ -99,6 +118,7 @@ struct PairStore {
   LargeVector<std::uint8_t> flag;    // 0: not a contact at the last visit (no history)
   AggregateArrays agg;
   BinderArrays binder;               // empty, or one per pair
+  BondArrays bond;                   // empty, or one per pair
   LargeVector<Vec3> damping;         // the stiffness-damping force on b of each Type I contact, kept
                                      // on recording cycles only (empty on the others: at a million
                                      // particles it is a tenth of the memory)
@@ -139,8 +159,9 @@ void rebuild(PairStore& store, PairList& pairs, int np, int threads = 1);
 // The same from the contact list of a restored state (generic: the law is not the built-in one).
 void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, const Contacts& old);
 
-// Make the binder history or the damping record present (zero) or absent.
+// Make the binder or bond history or the damping record present (zero) or absent.
 void set_binder_history(PairStore& store, bool on);
+void set_bond_history(PairStore& store, bool on);
 void set_damping_record(PairStore& store, bool on);
 
 }  // namespace asbal::dem

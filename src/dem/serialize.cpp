@@ -12,9 +12,11 @@ namespace asbal::dem {
 
 namespace {
 
-// Format 03: the contact history by named columns (ContactState's, then the law's own), with the
-// law's name and history version. Format 02 (fixed history, no names) is refused by name.
-constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
+// Format 04: the contact history by named columns (ContactState's, then the law's own), with the
+// law's name and history version, and the bonds (BOND). Formats 02 (fixed history, no names) and 03
+// (no bonds) are refused by name.
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '4'};
+constexpr char kMagic03[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
 constexpr char kMagic02[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
 
 struct Writer {
@@ -93,6 +95,7 @@ void fields(IO& io, S& s, F&& item) {
   item(io, st.damp_frac); item(io, st.damp_freq); item(io, st.damp_mass); item(io, st.damp_stiff);
   item(io, st.fraction); item(io, st.gravity); item(io, st.gain); item(io, st.edmax); item(io, st.servo_mode);
   item(io, st.two_d); item(io, st.integration); item(io, st.constants_mode); item(io, st.binder_tension);
+  item(io, st.bond_strength); item(io, st.bond_softening);
   item(io, st.law_name); item(io, st.overlap_limit); item(io, st.capacity); item(io, st.nbox);
   item(io, s.cell); item(io, s.shear_step);
   for (auto& r : s.rate) item(io, r);
@@ -117,13 +120,14 @@ void contact_fields(IO& io, C& c) {
 }
 
 // The contact law's history, field by field (no padding bytes in the stream), under these names.
-static_assert(sizeof(ContactState) == 128, "ContactState changed: list its fields in history() below");
+static_assert(sizeof(ContactState) == 152, "ContactState changed: list its fields in history() below");
 const std::vector<std::string> kStateColumns = {"fn_agg", "fs_agg", "fn_bind", "uk_n", "fs_bind", "uk_s", "last_normal",
-                                                "last_type"};
+                                                "last_type", "bond_stage", "bond_gap0", "bond_damage"};
 template <class IO, class H, class F>
 void history(IO& io, H& h, F&& item) {
   item(io, h.fn_agg); item(io, h.fs_agg); item(io, h.fn_bind); item(io, h.uk_n); item(io, h.fs_bind);
   item(io, h.uk_s); item(io, h.last_normal); item(io, h.last_type);
+  item(io, h.bond.stage); item(io, h.bond.gap0); item(io, h.bond.damage);
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -163,7 +167,11 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (std::memcmp(magic, kMagic02, sizeof magic) == 0)
     throw std::runtime_error(
         "engine state: format 02 (a fixed contact history without column names), written before this build; "
-        "it reads format 03 (named history columns, the law's name and version): write the state again");
+        "it reads format 04 (named history columns, the law's name and version, bonds): write the state again");
+  if (std::memcmp(magic, kMagic03, sizeof magic) == 0)
+    throw std::runtime_error(
+        "engine state: format 03 (no bond history), written before this build; it reads format 04: write the "
+        "state again");
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
   fields(r, s, [](Reader& io, auto& v) { io.get(v); });

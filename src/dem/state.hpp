@@ -88,6 +88,7 @@ struct Settings {
   BinderIntegration integration = BinderIntegration::Exact;
   ConstantsMode constants_mode = ConstantsMode::AsGiven;
   bool binder_tension = false;
+  double bond_strength = 0, bond_softening = 0;  // BOND (stress, length); 0: bonds do not break
   std::string law_name = "asbal";
   double overlap_limit = 0.5;
   int capacity = 0, nbox = 0;

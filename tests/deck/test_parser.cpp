@@ -42,7 +42,7 @@ const std::map<CommandId, std::string> kSample = {
     {CommandId::TwoD, ""},                {CommandId::Stop, ""},
     {CommandId::Binder, "ASBAL1995"},     {CommandId::Constants, "FILM"},
     {CommandId::Tension, "OFF"},          {CommandId::Seed, "12345"},
-    {CommandId::Paraview, "100"},         {CommandId::Series, "10"},
+    {CommandId::Paraview, "100"},         {CommandId::Series, "10"},           {CommandId::Bond, "1E5 0.01"},
 };
 
 TEST(DeckLexer, FortranReals) {

@@ -132,11 +132,13 @@ TEST(LawHistory, StateOfAnotherHistoryIsRefusedNamingWhatDiffers) {
     EXPECT_NE(m.find("(rest_gap, visits)"), std::string::npos) << m;
     EXPECT_NE(m.find("columns (rest_gap)"), std::string::npos) << m;
   }
-  std::vector<std::uint8_t> old = bytes;  // a state of the format before named columns
-  std::memcpy(old.data(), "ASBDEM02", 8);
-  const std::string m = message(old);
-  EXPECT_NE(m.find("format 02"), std::string::npos) << m;
-  EXPECT_NE(m.find("format 03"), std::string::npos) << m;
+  for (const char* format : {"02", "03"}) {  // the formats before named columns and before bonds
+    std::vector<std::uint8_t> old = bytes;
+    std::memcpy(old.data(), (std::string("ASBDEM") + format).data(), 8);
+    const std::string m = message(old);
+    EXPECT_NE(m.find(std::string("format ") + format), std::string::npos) << m;
+    EXPECT_NE(m.find("format 04"), std::string::npos) << m;
+  }
 }
 
 TEST(LawHistory, RegistryRowsComeAndGo) {
