@@ -40,6 +40,31 @@ void check_spring(const char* cmd, const char* what, double k, const Burgers& b)
   check_at_least(cmd, "the binder's lambda2 (Kelvin dashpot)", b.eta2, 0);
 }
 
+// A Prony series as PRONY takes it: the terms counted and finite positive, the rest zeroed.
+PronyBinder checked_prony(const char* direction, const PronyBinder& p) {
+  if (p.n < 0 || p.n > kMaxBinderTerms)
+    throw std::invalid_argument(fmt::format("PRONY: the {} binder has {} terms (expected 0..{})", direction, p.n,
+                                            kMaxBinderTerms));
+  PronyBinder out;
+  out.n = p.n;
+  for (int j = 0; j < p.n; ++j) {
+    if (!(p.k[j] > 0 && std::isfinite(p.k[j])))
+      throw std::invalid_argument(fmt::format("PRONY: term {} of the {} binder: k = {:g} is out of range (expected "
+                                              "a positive finite strength)", j + 1, direction, p.k[j]));
+    if (!(p.tau[j] > 0 && std::isfinite(p.tau[j])))
+      throw std::invalid_argument(fmt::format("PRONY: term {} of the {} binder: tau = {:g} is out of range "
+                                              "(expected a positive finite relaxation time)", j + 1, direction,
+                                              p.tau[j]));
+    out.k[j] = p.k[j];
+    out.tau[j] = p.tau[j];
+  }
+  if (!(p.k_inf >= 0 && std::isfinite(p.k_inf)))
+    throw std::invalid_argument(fmt::format("PRONY: the {} binder's k_inf = {:g} is out of range (expected a finite "
+                                            "equilibrium stiffness >= 0)", direction, p.k_inf));
+  out.k_inf = p.k_inf;
+  return out;
+}
+
 }  // namespace
 
 Engine::Engine(double xmax, double ymax, double zmax, long nbox, long nball, std::uint64_t seed)
@@ -111,6 +136,10 @@ void Engine::set_cohesion(int i, int j, double coh_p, double coh_a, double lmin)
   check_at_least("COHESION", "acoh (asphalt cohesion)", coh_a, 0);
   check_at_least("COHESION", "dmin (Lmin, the binder film's reach)", lmin, 0);
   for_pair(impl_->s, "COHESION", i, j, [&](SurfacePair& p) { p.coh_p = coh_p; p.coh_a = coh_a; p.lmin = lmin; });
+}
+void Engine::set_binder_prony(int i, int j, const PronyBinder& normal, const PronyBinder& shear) {
+  const PronyBinder n = checked_prony("normal", normal), t = checked_prony("shear", shear);
+  for_pair(impl_->s, "PRONY", i, j, [&](SurfacePair& p) { p.pn = n; p.ps = t; });
 }
 void Engine::set_hertz(int isize, double g, double nu) {
   check_type("HERTZ", "size type", isize);

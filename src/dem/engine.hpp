@@ -140,6 +140,11 @@ class Engine {
   void set_friction(int isurf, int jsurf, double mu_p, double mu_a);         // FRICTION
   void set_cohesion(int isurf, int jsurf, double coh_p, double coh_a, double lmin);  // COHESION
   void set_hertz(int isize, double shear_modulus, double poisson);           // HERTZ
+  // PRONY: the binder of the pair as Prony series, normal and shear (n 0..kMaxBinderTerms, k and tau
+  // positive and finite for the n terms, k_inf >= 0; units as PronyBinder says). In a direction
+  // whose series is active (n > 0 or k_inf > 0) it replaces NORMAL's / SHEAR's Burgers constants;
+  // an inactive one (n = 0, k_inf = 0) leaves them in force.
+  void set_binder_prony(int isurf, int jsurf, const PronyBinder& normal, const PronyBinder& shear);
 
   // --- run controls ----------------------------------------------------------------------------
   // DAMPING frac freq: mass-proportional α = 2·frac·(2π freq) on the fluctuating velocities;

@@ -12,6 +12,7 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/large_vector.hpp"
+#include "dem/law/prony_element.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -71,6 +72,9 @@ struct SizeType {
 struct SurfacePair {
   double kn = 0, ks = 0;
   Burgers bn{}, bs{};
+  // PRONY: the binder as a Prony series (normal, shear); in a direction where it is active it
+  // replaces the Burgers constants bn / bs (docs/model.md §4.3)
+  PronyBinder pn{}, ps{};
   double mu_p = 0, mu_a = 0;
   double coh_p = 0, coh_a = 0, lmin = 0;
 };
