@@ -26,6 +26,7 @@ struct Args {
   std::string packing_dir = "packings", json;
   bool write_packing = false;
   double restitution = 0.5;
+  int prony_terms = dem::BenchMaterial{}.prony_terms;
   double strain = 0;
   long interleave = 0;
   int rounds = 10;
@@ -70,6 +71,7 @@ void strain_command(const Args& a) {
       const dem::Packing p = dem::bench_packing(n, a.packing_dir, false);
       dem::BenchMaterial mt;
       mt.restitution = a.restitution;
+      mt.prony_terms = a.prony_terms;
       const dem::StrainCheck c = dem::strain_check(p, a.strain, cycles, mt, a.threads.front());
       return nlohmann::json{{"n", n},
                             {"strain", a.strain},
@@ -99,6 +101,7 @@ void interleaved_command(const Args& a, const std::vector<dem::BenchMode>& modes
     const std::string s = dem::run_in_child([&] {
       dem::BenchMaterial mt;
       mt.restitution = a.restitution;
+      mt.prony_terms = a.prony_terms;
       const dem::InterleavedResult r =
           dem::run_interleaved(dem::bench_packing(n, a.packing_dir, false), modes, a.interleave, warmup, a.rounds,
                                a.threads, mt);
@@ -156,6 +159,7 @@ void bench_command(const Args& a) {
         const std::string s = dem::run_in_child([&] {
           dem::BenchMaterial mt;
           mt.restitution = a.restitution;
+          mt.prony_terms = a.prony_terms;
           return to_json(dem::run_bench(dem::bench_packing(n, a.packing_dir, false), m, cycles, warmup, a.repeats, t, mt)).dump();
         });
         const auto j = nlohmann::json::parse(s);
@@ -182,9 +186,14 @@ void add_bench_command(CLI::App& app) {
   b->add_option("--n", a->n, "particle counts, comma-separated (default 512,10000,100000)")
       ->delimiter(',')
       ->check(CLI::Range(2, 100'000'000));
-  b->add_option("--mode", a->mode, "elastic | binder | asbal1995 | all, or several comma-separated (default all)")
+  b->add_option("--mode", a->mode,
+                "elastic | binder | asbal1995 | prony | all (the first three), or several comma-separated (default "
+                "all)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"elastic", "binder", "asbal1995", "all"}));
+      ->check(CLI::IsMember({"elastic", "binder", "asbal1995", "prony", "all"}));
+  b->add_option("--prony-terms", a->prony_terms,
+                fmt::format("terms of the prony mode's binder (default {})", dem::BenchMaterial{}.prony_terms))
+      ->check(CLI::Range(1, dem::kMaxBinderTerms));
   b->add_option("--cycles", a->cycles, "cycles per timed run (default 1e7/N, at least 10)")->check(CLI::PositiveNumber);
   b->add_option("--warmup", a->warmup, "cycles before timing (default cycles/5)")->check(CLI::NonNegativeNumber);
   b->add_option("--repeats", a->repeats, "timed runs; the best counts (default 2)")->check(CLI::PositiveNumber);

@@ -6,6 +6,7 @@
 // contact_law.hpp, the law in docs/contact-law.md.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "dem/contact_law.hpp"
@@ -14,6 +15,7 @@
 #include "dem/law/mohr_coulomb.hpp"
 #include "dem/law/no_tension.hpp"
 #include "dem/law/pair_forces.hpp"
+#include "dem/law/prony_element.hpp"
 #include "dem/law/stiffness_damping.hpp"
 #include "dem/law/turn.hpp"
 
@@ -43,6 +45,34 @@ inline void binder_elements(const PairConstants& c, const law::BinderStep& en, c
     binder_elements<false>(en, es, vn, vt, s);
 }
 
+// The Prony branches of both directions (history columns h: normal, then shear x, y, z), their sums
+// into the binder forces of s; a direction without them keeps what the Burgers element left.
+inline void prony_elements(const law::PronyStep& en, const law::PronyStep& es, double vn, const Vec3& vt,
+                           ContactState& s, double* h) {
+  if (en.m > 0) s.fn_bind = law::prony_advance(en, vn, h);
+  if (es.m > 0)
+    for (int i = 0; i < 3; ++i) s.fs_bind[i] = law::prony_advance(es, vt[i], h + en.m + i * es.m);
+}
+// p and q have the same terms in use (the first n).
+inline bool same_terms(const PronyBinder& p, const PronyBinder& q) {
+  if (p.n != q.n || p.k_inf != q.k_inf) return false;
+  for (int j = 0; j < p.n; ++j)
+    if (p.k[j] != q.k[j] || p.tau[j] != q.tau[j]) return false;
+  return true;
+}
+inline bool prepared_prony(const PairConstants& c, double dt) {
+  return c.prepared.dt == dt && same_terms(c.prepared.pn, c.prony_n) && same_terms(c.prepared.ps, c.prony_s);
+}
+// The shear branches (m per component) turned with the normal.
+inline void turn_branches(const law::Turn& turn, bool flipped, double* x, int m) {
+  double* y = x + m;
+  double* z = y + m;
+  if (flipped)
+    for (int j = 0; j < m; ++j) turn.project(x[j], y[j], z[j]);
+  else
+    for (int j = 0; j < m; ++j) turn.apply(x[j], y[j], z[j]);
+}
+
 inline void clear_forces(ContactState& s) {
   s.fn_agg = 0;
   s.fs_agg.setZero();
@@ -63,13 +93,20 @@ struct LawForces {
 };
 
 // The law for relative velocity v_rel = vn·n + vt (vt tangent), as asbal_update() states it.
+// `prony`: the contact's prony_columns(c) history columns, or nullptr (the Prony element left out).
+// `prepared`: the caller's word that prepare(c, dt) was called after c's constants last changed (the
+// engine's pair loops: it prepares its constants before each run of cycles), so that the Prony steps
+// are taken from the cache unchecked; otherwise the cache is used where it matches, as for Burgers.
 template <bool Binder>
 inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& vt, const PairConstants& c, double dt,
-                              ContactState& s) noexcept {
+                              ContactState& s, double* prony = nullptr, bool prepared = false) noexcept {
   using namespace law_detail;
   LawForces r;
+  const int pn = prony ? c.prony_n.branches() : 0, ps = prony ? c.prony_s.branches() : 0;
+  const int pw = pn + 3 * ps;  // (the Prony columns in use)
   if (g.gap > c.lmin) {
     s = ContactState{};
+    std::fill_n(prony, pw, 0.0);
     return r;
   }
   r.type = g.gap <= 0 ? ContactType::TypeI : ContactType::TypeII;
@@ -84,6 +121,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     if constexpr (Binder) {
       turn_history(turn, flipped, s.fs_bind);
       turn_history(turn, flipped, s.uk_s);
+      if (ps > 0) turn_branches(turn, flipped, prony + pn, ps);
     }
   }
   s.last_normal = n;
@@ -121,12 +159,19 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     else
       binder_elements(c, binder_step(c.binder_n, c.integration, dt), binder_step(c.binder_s, c.integration, dt), vn,
                       vt, s);
+    if (pw > 0) {
+      if (prepared || prepared_prony(c, dt))
+        prony_elements(c.prepared.prony_n, c.prepared.prony_s, vn, vt, s, prony);
+      else
+        prony_elements(law::prony_step(c.prony_n, dt), law::prony_step(c.prony_s, dt), vn, vt, s, prony);
+    }
     r.fn = s.fn_agg + s.fn_bind;
   } else {
     r.fn = s.fn_agg;
   }
   if (law::tension_cut(r.fn, c.binder_tension ? 0.0 : 1.0)) {
     clear_forces(s);
+    std::fill_n(prony, pw, 0.0);
     r.fn = 0;
     return r;
   }
@@ -139,12 +184,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
+    std::fill_n(prony + pn, 3 * ps, 0.0);
     fs.setZero();
   } else if (slip.scale != 0) {
     slip.set_ratio();
     for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
       for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
+      for (int j = pn; j < pw; ++j) prony[j] = slip.slid(prony[j]);
       fs = s.fs_agg + s.fs_bind;
     } else {
       fs = s.fs_agg;
@@ -178,11 +225,12 @@ inline PairForces pair_forces(const LawForces& r, const Vec3& n, double vn, cons
 }
 
 template <bool Binder>
-inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept {
+inline ContactResult asbal_law(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                               double* prony = nullptr) noexcept {
   const Vec3& n = g.normal;
   const double vn = dot3(g.rel_velocity, n);
   const Vec3 vt = g.rel_velocity - vn * n;
-  const LawForces f = asbal_forces<Binder>(g, vn, vt, c, dt, s);
+  const LawForces f = asbal_forces<Binder>(g, vn, vt, c, dt, s, prony);
   ContactResult r;
   r.type = f.type;
   if (f.type == ContactType::None) return r;

@@ -20,7 +20,9 @@ BenchMode bench_mode(const std::string& name) {
   if (name == "elastic") return BenchMode::Elastic;
   if (name == "binder") return BenchMode::Binder;
   if (name == "asbal1995") return BenchMode::Asbal1995;
-  throw std::invalid_argument(fmt::format("unknown bench mode '{}' (expected elastic, binder or asbal1995)", name));
+  if (name == "prony") return BenchMode::Prony;
+  throw std::invalid_argument(
+      fmt::format("unknown bench mode '{}' (expected elastic, binder, asbal1995 or prony)", name));
 }
 
 std::string bench_mode_name(BenchMode m) {
@@ -28,6 +30,7 @@ std::string bench_mode_name(BenchMode m) {
     case BenchMode::Elastic: return "elastic";
     case BenchMode::Binder: return "binder";
     case BenchMode::Asbal1995: return "asbal1995";
+    case BenchMode::Prony: return "prony";
   }
   return "?";
 }
@@ -50,6 +53,10 @@ Engine bench_engine(const Packing& p, BenchMode mode, const BenchMaterial& mt) {
   e.set_friction(1, 1, mt.friction, 0);
   e.set_cohesion(1, 1, 0, 0, binder ? mt.lmin : 0);
   e.set_binder_integration(mode == BenchMode::Asbal1995 ? BinderIntegration::Asbal1995 : BinderIntegration::Exact);
+  if (mode == BenchMode::Prony) {
+    const PronyBinder pn = bench_prony(mt);
+    e.set_binder_prony(1, 1, pn, scaled(pn, 0.5));
+  }
   double rmin = p.radius[0];
   for (double r : p.radius) rmin = std::min(rmin, r);
   const double mmin = mt.density * (4.0 / 3.0) * M_PI * rmin * rmin * rmin;
@@ -58,6 +65,16 @@ Engine bench_engine(const Packing& p, BenchMode mode, const BenchMaterial& mt) {
   const double beta = (mmin / 2) * lammps_gamma_n(mt.kn, mmin, mt.restitution) / mt.kn;
   if (beta > 0) e.set_damping(0.5, 0.5 / (M_PI * beta), false, true);
   return e;
+}
+
+PronyBinder bench_prony(const BenchMaterial& mt) {
+  PronyBinder p;
+  p.n = mt.prony_terms;
+  for (int j = 0; j < p.n; ++j) {
+    p.k[j] = mt.Km / p.n;
+    p.tau[j] = mt.tau_min * std::pow(mt.tau_max / mt.tau_min, p.n > 1 ? j / (p.n - 1.0) : 0.0);
+  }
+  return p;
 }
 
 namespace {

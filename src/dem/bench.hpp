@@ -14,10 +14,11 @@ namespace asbal::dem {
 // elastic: linear springs kn = 2.5e5 N/m, ks = kn/2, friction 0.7, no binder (the mode LAMMPS's
 //   gran/hooke/history can run);
 // binder: the same plus the exact Burgers binder in Type I and Type II contacts, Lmin = 0.4 mm;
-// asbal1995: as binder with the ASFORD listing's stateless binder increment.
+// asbal1995: as binder with the ASFORD listing's stateless binder increment;
+// prony: as binder with a 12-term Prony binder instead of the Burgers element (BenchMaterial).
 // Every mode has the stiffness-proportional damping that equals LAMMPS's viscous contact damping
 // meff·γn·vn (and meff·γn/2·vt) for restitution 0.5 between two equal spheres: β = meff·γn/kn.
-enum class BenchMode { Elastic, Binder, Asbal1995 };
+enum class BenchMode { Elastic, Binder, Asbal1995, Prony };
 
 BenchMode bench_mode(const std::string& name);  // throws std::invalid_argument naming the modes
 std::string bench_mode_name(BenchMode m);
@@ -31,7 +32,14 @@ struct BenchMaterial {
   double lmin = 4e-4;             // m (binder modes)
   // Burgers contact constants of the binder (N/m, N·s/m), normal; shear is half of each.
   double Km = 5e4, Cm = 50, Kk = 2.5e4, Ck = 250;
+  // Prony mode: prony_terms equal strengths summing to Km (normal; shear half), times spaced evenly
+  // in log from tau_min to tau_max (s)
+  int prony_terms = 12;
+  double tau_min = 1e-5, tau_max = 10;
 };
+
+// The bench's Prony binder, normal (shear: half of each strength).
+PronyBinder bench_prony(const BenchMaterial& mat = {});
 
 // LAMMPS's γn (1/s) for the restitution between two spheres of mass m (meff = m/2).
 double lammps_gamma_n(double kn, double mass, double restitution);

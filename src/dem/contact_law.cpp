@@ -25,8 +25,9 @@ class AsbalLaw final : public ContactLaw {
 
 }  // namespace
 
-ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept {
-  return asbal_law<true>(g, c, dt, s);
+ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                           double* prony) noexcept {
+  return asbal_law<true>(g, c, dt, s, prony);
 }
 
 ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
@@ -44,6 +45,8 @@ ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairCon
   }
   if (c.binder_n.active()) k.normal += law::binder_stiffness(c.binder_n.burgers(), exact, dt, omega);
   if (c.binder_s.active()) k.tangential += law::binder_stiffness(c.binder_s.burgers(), exact, dt, omega);
+  if (c.prony_n.active()) k.normal += prony_stiffness(c.prony_n, omega);
+  if (c.prony_s.active()) k.tangential += prony_stiffness(c.prony_s, omega);
   if (sliding) k.tangential = 0;
   return k;
 }
@@ -66,6 +69,18 @@ void prepare(PairConstants& c, double dt) {
   c.prepared.s = c.binder_s;
   c.prepared.step_n = binder_step(c.binder_n, std::nullopt, dt);
   c.prepared.step_s = binder_step(c.binder_s, std::nullopt, dt);
+  c.prepared.pn = c.prony_n;
+  c.prepared.ps = c.prony_s;
+  c.prepared.prony_n = law::prony_step(c.prony_n, dt);
+  c.prepared.prony_s = law::prony_step(c.prony_s, dt);
+}
+
+int prony_columns(const LawConstants& c) { return c.prony_n.branches() + 3 * c.prony_s.branches(); }
+
+std::vector<std::string> prony_column_names(int w) {
+  std::vector<std::string> names;
+  for (int j = 1; j <= w; ++j) names.push_back("prony_" + std::to_string(j));
+  return names;
 }
 
 BinderConstants from_binder_film(const rheology::Burgers& E_moduli, double area, double lmin, bool shear) {

@@ -29,6 +29,7 @@
 
 #include "dem/contact_areas.hpp"
 #include "dem/law/binder_element.hpp"
+#include "dem/law/prony_element.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
@@ -72,6 +73,8 @@ struct PreparedBinder {
   double dt = -1;
   BinderConstants n, s;      // the constants it was prepared for
   law::BinderStep step_n, step_s;  // both integrations' steps
+  PronyBinder pn, ps;        // the Prony binders it was prepared for,
+  law::PronyStep prony_n, prony_s;  // and their branches' steps
 };
 
 // The physical constants of a pair type, as the law reads them (compared whole: two pair types with
@@ -79,6 +82,9 @@ struct PreparedBinder {
 struct LawConstants {
   double kn = 0, ks = 0;            // linear aggregate springs (NORMAL akn, SHEAR aks)
   BinderConstants binder_n, binder_s;
+  // the Prony binder in contact units (force/length, time); where active it replaces binder_n / binder_s
+  // (prepare() leaves those inactive) and keeps its branches in the contact's history columns
+  PronyBinder prony_n, prony_s;
   double mu_p = 0, mu_a = 0;        // aggregate and binder friction (FRICTION amu, asmu)
   double coh_p = 0, coh_a = 0;      // aggregate and binder cohesion, stress (COHESION coh, acoh)
   double lmin = 0;                  // twice the coating thickness (COHESION dmin)
@@ -95,6 +101,11 @@ struct PairConstants : LawConstants {
 // One direction's binder step over dt (inactive constants: an absent element); `integration` picks
 // which of the two steps is filled (both when it is empty).
 law::BinderStep binder_step(const BinderConstants& b, std::optional<BinderIntegration> integration, double dt);
+
+// The history columns of a contact of the pair type: its Prony branches, normal then shear (x, y, z).
+int prony_columns(const LawConstants& c);
+// The names the engine gives w history columns of Prony branches ("prony_1" … "prony_w").
+std::vector<std::string> prony_column_names(int w);
 
 // Precompute the binder steps of `c` for time step dt (call again when dt or the constants change;
 // stale caches are detected and ignored). Not thread-safe on the same `c`; call it before the loop.
@@ -171,11 +182,14 @@ class ContactLaw {
 };
 
 // The "asbal" law as a plain function, for an engine that wants to call it without the virtual.
-ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) noexcept;
+// `prony`: the contact's prony_columns(c) history columns (zero for a new contact), needed where a
+// Prony binder is active; without them (nullptr) the Prony element is left out.
+ContactResult asbal_update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s,
+                           double* prony = nullptr) noexcept;
 // Its complex stiffness: none out of range (L > Lmin) or for a contact that carries nothing or is at
 // the no-tension cut (total normal force ≤ 0 without binder tension); else, normal: the aggregate
-// spring's tangent stiffness (Type I) plus the binder's E*(ω); tangential: the same in shear, zero
-// while sliding.
+// spring's tangent stiffness (Type I) plus the binder's E*(ω) (Burgers, or Prony: k_inf +
+// Σ k_j iωτ_j/(1 + iωτ_j) in contact units); tangential: the same in shear, zero while sliding.
 ContactStiffness asbal_complex_stiffness(const ContactGeometry& g, const PairConstants& c, double dt,
                                          const ContactState& s, bool sliding, double omega) noexcept;
 

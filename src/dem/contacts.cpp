@@ -98,7 +98,7 @@ Contacts Engine::Impl::contact_list() const {
       if (store.contact(k)) c.state.push_back(store.state(k));
   const long w = store.history_width;
   if (w > 0) {
-    c.history_names = law->history_columns();
+    c.history_names = store.law_state.empty() ? prony_column_names(static_cast<int>(w)) : law->history_columns();
     for (int k = 0; k < store.size(); ++k)
       if (store.contact(k))
         c.history.insert(c.history.end(), store.law_history.begin() + k * w, store.law_history.begin() + (k + 1) * w);

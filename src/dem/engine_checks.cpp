@@ -35,6 +35,12 @@ void Engine::Impl::check_cycle_start(double dt, const ServoTargets& t) const {
           "CYCLE: the strain rate {} = {:g} strains the cell by {:g} a cycle (time step {:g}); expected at most {:g} "
           "(lower the GRID rate)",
           kRateNames[k], s.rate[k], strain_per_cycle(s.rate, k, dt), dt, kMaxStrainPerCycle));
+  if (!direct_law())
+    for (const auto& row : s.set.pairs)
+      for (const SurfacePair& sp : row)
+        if (sp.pn.active() || sp.ps.active())
+          throw std::invalid_argument(fmt::format("PRONY: the Prony binder runs in the built-in contact law 'asbal' "
+                                                  "only (the law is '{}')", s.set.law_name));
   const Vec3& L = s.cell;
   if (!(diameter_max < L.minCoeff()))
     throw std::invalid_argument(fmt::format("CYCLE: a sphere of diameter {:g} does not fit the cell {:g} x {:g} x {:g} "
@@ -72,9 +78,7 @@ void Engine::Impl::check_step(double dt) const {
 
 std::string Engine::Impl::no_time_step() const {
   const Settings& st = s.set;
-  double kmax = 0;
-  for (const auto& row : st.pairs)
-    for (const auto& sp : row) kmax = std::max(kmax, sp.kn);
+  const double kmax = k_max();
   if (!(kmax > 0)) return "give a NORMAL stiffness first (every akn is 0)";
   if (s.p.size() == 0) {
     bool sized = false;

@@ -54,6 +54,7 @@ struct Engine::Impl {
   PairStore store;
   bool store_current = false;
   bool binder_active = false;  // some prepared pair type has an active binder (prepare())
+  int prony_width = 0;         // the largest prony_columns() of the pair types present (prepare())
   // This cycle keeps what only the outputs read (the damping part of each contact force): the last
   // cycle of each cycle() call and those a progress report follows.
   bool record = true;
@@ -91,6 +92,7 @@ struct Engine::Impl {
 
   void prepare();                    // pair_constants.cpp: constants, Lmin table, lane_pair
   double dt() const;                 // time_step.cpp
+  double k_max() const;              // time_step.cpp: the stiffness of dt()'s rule (0: no NORMAL)
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
   void update_neighbours();          // neighbours.cpp: the Verlet list, when it is due
   void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress

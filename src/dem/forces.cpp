@@ -91,7 +91,13 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairRows& r
         tqb = res.torque_b + damped.tb;
         if (Damp && record && r.type == ContactType::TypeI) st.damping[k] = damped.damping;
       } else {
-        r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs);
+        double* prony = nullptr;  // the Prony branches, in the history columns
+        if constexpr (Binder) {
+          const int w = st.history_width;
+          prony = w > 0 ? st.law_history.data() + static_cast<long>(k) * w : nullptr;
+          if (w > 0 && !(flag[k] & kInRange)) std::fill_n(prony, w, 0.0);  // a new contact's
+        }
+        r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs, prony, true);  // (prepare() ran for this dt)
         const PairForces f = pair_forces(r, n, vn, vt, pc, Damp ? beta : 0.0, ra, geo.rb);
         fb = f.fb;
         tqa = f.ta;
@@ -119,8 +125,9 @@ void Engine::Impl::contact_forces(double dt) {
   const bool generic = !direct_law();
   const double beta = stiffness_damping_beta(s.set, dt);
   set_binder_history(store, binder_active && !generic);
-  if (generic) {  // the law's own history columns (present from the first list built under it)
-    const int w = static_cast<int>(law->history_columns().size());
+  {  // the history columns: the law's own, or the built-in law's Prony branches (present from the first
+     // list built under them; a change of width starts them afresh)
+    const int w = generic ? static_cast<int>(law->history_columns().size()) : prony_width;
     if (store.history_width != w || store.law_history.size() != store.b.size() * static_cast<std::size_t>(w)) {
       store.history_width = w;
       store.law_history.assign(store.b.size() * static_cast<std::size_t>(w), 0.0);

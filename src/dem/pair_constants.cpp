@@ -15,6 +15,7 @@ void Engine::Impl::prepare() {
   free_motion = motion_is_free();
   constants.assign(kTypes * kTypes * kTypes * kTypes, PairConstants{});
   binder_active = false;
+  prony_width = 0;
   bool lanes = true;
   lane_pair = -1;
   const double step = dt();
@@ -47,16 +48,25 @@ void Engine::Impl::prepare() {
             c.binder_n = as_given(sp.bn);
             c.binder_s = as_given(sp.bs);
           }
+          // an active Prony series replaces its direction's Burgers constants
+          const bool film = st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0;
+          const double f = film ? binder_area(A.radius, B.radius, sp.lmin) / sp.lmin : 1.0;
+          c.prony_n = sp.pn.active() ? scaled(sp.pn, f) : PronyBinder{};
+          c.prony_s = sp.ps.active() ? scaled(sp.ps, film ? f / 3 : 1.0) : PronyBinder{};
+          if (c.prony_n.active()) c.binder_n = {};
+          if (c.prony_s.active()) c.binder_s = {};
           if (A.hertz || B.hertz) {  // a size type without HERTZ borrows the other's G, ν
             const SizeType& a = A.hertz ? A : B;
             const SizeType& b = B.hertz ? B : A;
             c.hertz = {true, a.shear_modulus, a.poisson, b.shear_modulus, b.poisson};
           }
-          binder_active = binder_active || c.binder_n.active() || c.binder_s.active();
+          binder_active = binder_active || c.binder_n.active() || c.binder_s.active() || c.prony_n.active() ||
+                          c.prony_s.active();
           if (!(surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])) continue;
-          // the vector lanes: one set of constants for every pair type present, without Hertz
+          prony_width = std::max(prony_width, prony_columns(c));
+          // the vector lanes: one set of constants for every pair type present, without Hertz or Prony
           const LawConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
-          lanes = lanes && !c.hertz.enabled && static_cast<const LawConstants&>(c) == e;
+          lanes = lanes && !c.hertz.enabled && prony_columns(c) == 0 && static_cast<const LawConstants&>(c) == e;
           if (lane_pair < 0) lane_pair = pair_index(sa, sb, za, zb);
           if (step > 0) dem::prepare(c, step);
         }

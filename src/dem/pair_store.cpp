@@ -39,7 +39,7 @@ void PairStore::set_state(int k, const ContactState& s) {
 
 namespace {
 
-void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic) {
+void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic) {  // (history_width set)
   s.a.resize(n);
   s.b.resize(n);
   s.flag.assign(n, 0);
@@ -48,7 +48,7 @@ void resize(PairStore& s, std::size_t n, bool binder, bool damping, bool generic
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
   s.law_out.assign(generic ? n : 0, LawOutput{});
-  s.law_history.assign(generic ? n * s.history_width : 0, 0.0);
+  s.law_history.assign(n * s.history_width, 0.0);
 }
 
 // The CSR of the store's pairs (a, b sorted by (a, b)) and the first listed partner below each
@@ -146,7 +146,7 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
       store.agg.set_geometry(k, s.last_normal, 0.0);
       store.set_state(k, s);
       const long w = store.history_width;
-      if (generic && w > 0)
+      if (w > 0)
         std::copy_n(old.history.begin() + static_cast<long>(j) * w, w, store.law_history.begin() + k * w);
     }
 }

@@ -106,7 +106,8 @@ struct PairStore {
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   LargeVector<ContactState> law_state;
   LargeVector<LawOutput> law_out;
-  // and its own history columns (ContactLaw::history_columns), pair k's at [k·w, (k + 1)·w)
+  // and its own history columns (ContactLaw::history_columns), pair k's at [k·w, (k + 1)·w); under
+  // the built-in law these columns hold the Prony branches (prony_columns() of the pair's type in use)
   int history_width = 0;
   LargeVector<double> law_history;
   // rebuild()'s scratch, kept from one rebuild to the next (fresh pages for every list would cost

@@ -12,10 +12,12 @@ namespace asbal::dem {
 
 namespace {
 
-// Format 03: the contact history by named columns (ContactState's, then the law's own), with the
-// law's name and history version. Format 02 (fixed history, no names) is refused by name.
-constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
+// Format 04: the contact history by named columns (ContactState's, then the law's own or the
+// built-in law's Prony branches), with the law's name and history version, and the pairs' Prony
+// binders. Formats 02 (fixed history, no names) and 03 (no Prony binders) are refused by name.
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '4'};
 constexpr char kMagic02[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
+constexpr char kMagic03[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
 
 struct Writer {
   std::vector<std::uint8_t>& out;
@@ -88,6 +90,10 @@ void fields(IO& io, S& s, F&& item) {
     for (auto& q : row) {
       item(io, q.kn); item(io, q.ks);
       for (auto* b : {&q.bn, &q.bs}) { item(io, b->E1); item(io, b->eta1); item(io, b->E2); item(io, b->eta2); }
+      for (auto* b : {&q.pn, &q.ps}) {
+        item(io, b->n); item(io, b->k_inf);
+        for (int j = 0; j < kMaxBinderTerms; ++j) { item(io, b->k[j]); item(io, b->tau[j]); }
+      }
       item(io, q.mu_p); item(io, q.mu_a); item(io, q.coh_p); item(io, q.coh_a); item(io, q.lmin);
     }
   item(io, st.damp_frac); item(io, st.damp_freq); item(io, st.damp_mass); item(io, st.damp_stiff);
@@ -163,7 +169,12 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (std::memcmp(magic, kMagic02, sizeof magic) == 0)
     throw std::runtime_error(
         "engine state: format 02 (a fixed contact history without column names), written before this build; "
-        "it reads format 03 (named history columns, the law's name and version): write the state again");
+        "it reads format 04 (named history columns, the law's name and version, as format 03 had them, and the "
+        "pairs' Prony binders): write the state again");
+  if (std::memcmp(magic, kMagic03, sizeof magic) == 0)
+    throw std::runtime_error(
+        "engine state: format 03 (no Prony binders), written before this build; it reads format 04 (the pairs' "
+        "Prony binders and their branches in the history columns): write the state again");
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
   fields(r, s, [](Reader& io, auto& v) { io.get(v); });
@@ -195,7 +206,9 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   // the law that will continue these contacts (restore() picks it by name) must keep the same history
   const std::shared_ptr<const ContactLaw> law =
       law_name == impl_->law->name() ? impl_->law : std::shared_ptr<const ContactLaw>(make_contact_law(law_name));
-  const std::vector<std::string> expected = law->history_columns();
+  // (the built-in law's columns are its Prony branches, as many as the pair types in use need)
+  const std::vector<std::string> expected =
+      law_name == "asbal" ? prony_column_names(static_cast<int>(s.c.history_names.size())) : law->history_columns();
   if (version != law->history_version() || s.c.history_names != expected)
     throw std::runtime_error(fmt::format(
         "engine state: contact law '{}' history version {} with columns {}; this build's '{}' is version {} with "

@@ -73,7 +73,7 @@ struct SurfacePair {
   double kn = 0, ks = 0;
   Burgers bn{}, bs{};
   // PRONY: the binder as a Prony series (normal, shear); in a direction where it is active it
-  // replaces the Burgers constants bn / bs (docs/model.md §4.3)
+  // replaces the Burgers constants bn / bs (docs/model.md §4.2)
   PronyBinder pn{}, ps{};
   double mu_p = 0, mu_a = 0;
   double coh_p = 0, coh_a = 0, lmin = 0;

@@ -1,4 +1,4 @@
-// The generalised Maxwell (Prony) binder element of one direction of a contact (docs/model.md §4.3):
+// The generalised Maxwell (Prony) binder element of one direction of a contact (docs/model.md §4.2):
 // n Maxwell branches (strength k_j, relaxation time τ_j) and an equilibrium spring k_inf in
 // parallel. Each branch is stepped exactly for a relative velocity constant over the step,
 //   f_j ← a_j f_j + b_j (−v),  a_j = exp(−Δt/τ_j),  b_j = k_j τ_j (1 − a_j),
@@ -76,20 +76,27 @@ inline PronyStep prony_step(const PronyBinder& p, double dt) {
   return e;
 }
 
-// The m branch forces f of one component driven by v over the step; returns their sum (in branch
-// order: the same rounding everywhere).
-inline double prony_advance(const PronyStep& e, double v, double* f) {
-  for (int j = 0; j < e.m; ++j) f[j] = e.a[j] * f[j] - e.b[j] * v;
-  double sum = 0;
-  for (int j = 0; j < e.m; ++j) sum += f[j];
-  return sum;
+// The sum of m branch forces in one fixed order, four partial sums (branch j in sum j mod 4), then
+// (s0 + s1) + (s2 + s3): every path rounds alike, and the adds do not wait on each other.
+inline double prony_sum(const double* f, int m) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int j = 0;
+  for (; j + 4 <= m; j += 4) {
+    s0 += f[j];
+    s1 += f[j + 1];
+    s2 += f[j + 2];
+    s3 += f[j + 3];
+  }
+  if (j < m) s0 += f[j];
+  if (j + 1 < m) s1 += f[j + 1];
+  if (j + 2 < m) s2 += f[j + 2];
+  return (s0 + s1) + (s2 + s3);
 }
 
-// The sum of m branch forces (after a slip scaled them).
-inline double prony_sum(const double* f, int m) {
-  double sum = 0;
-  for (int j = 0; j < m; ++j) sum += f[j];
-  return sum;
+// The m branch forces f of one component driven by v over the step; returns their sum.
+inline double prony_advance(const PronyStep& e, double v, double* f) {
+  for (int j = 0; j < e.m; ++j) f[j] = e.a[j] * f[j] - e.b[j] * v;
+  return prony_sum(f, e.m);
 }
 
 }  // namespace law
