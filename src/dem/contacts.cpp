@@ -14,7 +14,8 @@ int Engine::Impl::bond_view(int a, int b, const law::Bond& h) const {
   if (!(s.set.bond_strength > 0)) return -1;
   const SurfacePair& sp = s.set.pairs[s.p.surf_type[a] - 1][s.p.surf_type[b] - 1];
   const bool binder = BinderConstants{sp.bn.E1, sp.bn.eta1, sp.bn.E2, sp.bn.eta2}.active() ||
-                      BinderConstants{sp.bs.E1, sp.bs.eta1, sp.bs.E2, sp.bs.eta2}.active();
+                      BinderConstants{sp.bs.E1, sp.bs.eta1, sp.bs.E2, sp.bs.eta2}.active() || sp.pn.active() ||
+                      sp.ps.active();
   return binder ? static_cast<int>(h.stage) : -1;
 }
 
@@ -111,7 +112,7 @@ Contacts Engine::Impl::contact_list() const {
       if (store.contact(k)) c.state.push_back(store.state(k));
   const long w = store.history_width;
   if (w > 0) {
-    c.history_names = law->history_columns();
+    c.history_names = store.law_state.empty() ? prony_column_names(static_cast<int>(w)) : law->history_columns();
     for (int k = 0; k < store.size(); ++k)
       if (store.contact(k))
         c.history.insert(c.history.end(), store.law_history.begin() + k * w, store.law_history.begin() + (k + 1) * w);
