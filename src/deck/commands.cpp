@@ -23,6 +23,8 @@ constexpr Keyword kProbe[] = {{"E11", "E11"}, {"E22", "E22"}, {"E33", "E33"},
                               {"E1M2", "E1M2"}, {"E2M3", "E2M3"}, {"E3M1", "E3M1"}};
 constexpr Keyword kBinder[] = {{"EXACT", "E"}, {"ASBAL1995", "A"}};
 constexpr Keyword kConstants[] = {{"AS-GIVEN", "A"}, {"FILM", "F"}};
+constexpr Keyword kBinderSettings[] = {{"LN", "LN"}, {"LS", "LS"}, {"MASTIC", "MASTIC"}};
+constexpr Keyword kTemperatureParts[] = {{"BINDER", "B"}, {"COHESION", "C"}, {"RADII", "R"}};
 
 using K = ArgKind;
 
@@ -36,6 +38,12 @@ ArgSpec kw(std::string_view n, std::span<const Keyword> k) { return {n, K::Keywo
 ArgSpec file(std::string_view n) { return {n, K::File}; }
 Form all(std::vector<ArgSpec> a) { auto n = a.size(); return {std::move(a), n}; }
 Form upto(std::size_t required, std::vector<ArgSpec> a) { return {std::move(a), required}; }
+
+// BMODEL, ISOTHERMS: a file for every pair with a binder, or for one pair; KEY=value settings after.
+std::vector<Form> binder_forms() {
+  const ArgSpec settings{"settings", K::Settings, kBinderSettings};
+  return {upto(3, {file("file"), sf("isurf"), sf("jsurf"), settings}), upto(1, {file("file"), settings})};
+}
 
 constexpr std::string_view kNoWall = "WALL is \"currently not used in ASBAL\" (Appendix C) and this engine has no walls";
 constexpr std::string_view kNoPoke = "ISET/RSET poke TRUBAL's main memory array, which this program does not have";
@@ -97,6 +105,13 @@ std::vector<CommandSpec> build_table() {
       {C::Seed, "SEED", "SEE", {all({cnt("n")})}, "n"},
       {C::Paraview, "PARAVIEW", "PARA", {all({cnt("interval")})}, "interval (cycles; 0 = off)"},
       {C::Series, "SERIES", "SER", {all({cnt("interval")})}, "interval (cycles; 0 = at PRINT only)"},
+      {C::Bmodel, "BMODEL", "BM", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor]"},
+      {C::Isotherms, "ISOTHERMS", "ISO", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor]"},
+      {C::Cohlaw, "COHLAW", "COHL", {all({r("acoh"), sf("isurf"), sf("jsurf"), r("tref"), r("decade")})},
+       "acoh isurf jsurf tref decade"},
+      {C::Expansion, "EXPANSION", "EXP", {all({r("alpha"), r("tref")})}, "alpha tref"},
+      {C::Temperature, "TEMPERATURE", "TEMP", {upto(1, {r("T"), {"parts", K::KeywordList, kTemperatureParts}})},
+       "T [BINDER] [COHESION] [RADII]"},
   };
   return t;
 }
@@ -121,6 +136,12 @@ std::span<const Keyword> command_keywords() {
     return v;
   }();
   return k;
+}
+
+const double* Command::setting(std::string_view key) const {
+  for (const auto& t : servo)
+    if (t.key == key) return &t.value;
+  return nullptr;
 }
 
 bool Command::has_word(std::string_view w) const {

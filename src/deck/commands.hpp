@@ -18,6 +18,8 @@ enum class CommandId {
   Restart, New, Reset, Log, Iset, Rset, Wall, TwoD, Stop,
   // extensions of this project (docs/deck.md)
   Binder, Constants, Tension, Seed, Paraview, Series,
+  // temperature (src/deck/temperature.hpp)
+  Bmodel, Isotherms, Cohlaw, Expansion, Temperature,
   Count_  // number of commands
 };
 inline constexpr int command_count = static_cast<int>(CommandId::Count_);
@@ -35,6 +37,7 @@ enum class ArgKind {
   File,          // a file name, kept as written
   KeywordList,   // every remaining word, each from a keyword list
   Servo,         // every remaining word: KEY=value (or KEY value) servo targets
+  Settings,      // every remaining word: KEY=value (or KEY value), keys from the keyword list
 };
 
 struct ArgSpec {
@@ -77,13 +80,14 @@ struct Command {
   std::string source;                // the line as written
   std::vector<double> num;
   std::vector<std::string> words;
-  std::vector<ServoTarget> servo;    // CYCLE
+  std::vector<ServoTarget> servo;    // CYCLE's servo targets; the KEY=value settings of Settings
   std::string title;                 // START: the next line
 
   const CommandSpec& spec() const { return spec_of(id); }
   long integer(std::size_t k) const { return static_cast<long>(num.at(k)); }
   double real(std::size_t k) const { return num.at(k); }
   bool has_word(std::string_view w) const;
+  const double* setting(std::string_view key) const;  // a KEY=value given, or null
 };
 
 struct Diagnostic {

@@ -14,6 +14,7 @@
 #include "deck/log.hpp"
 #include "deck/ps_plots.hpp"
 #include "deck/state_file.hpp"
+#include "deck/temperature_commands.hpp"
 #include "deck/vtk_writer.hpp"
 
 namespace asbal::deck {
@@ -38,6 +39,7 @@ struct Interpreter::Session {
   std::unique_ptr<TextFile> out, log;
   std::unique_ptr<PlotWriter> plots;
   std::unique_ptr<VtkWriter> vtk;
+  TemperatureSettings temperature;
   std::vector<std::string> files;
   bool stopped = false;
   bool progress_shown = false;
@@ -138,7 +140,10 @@ void do_start(S& s, const Command& c) {
   s.echo(c);
 }
 
-void do_radius(S& s, const Command& c) { s.eng().set_radius(static_cast<int>(c.integer(1)), c.real(0)); }
+void do_radius(S& s, const Command& c) {
+  s.eng().set_radius(static_cast<int>(c.integer(1)), c.real(0));
+  s.temperature.radius_given(static_cast<int>(c.integer(1)), c.real(0));
+}
 void do_density(S& s, const Command& c) { s.eng().set_density(static_cast<int>(c.integer(1)), c.real(0)); }
 void do_generate(S& s, const Command& c) {
   if (c.has_word("SEED")) s.eng().discard_random(c.integer(0));
@@ -326,6 +331,7 @@ void do_restart(S& s, const Command& c) {
 
 void do_new(S& s, const Command&) {
   s.engine.reset();
+  s.temperature.clear();
   s.window = Window{};
 }
 void do_reset(S& s, const Command&) { s.eng().reset_rotations(); }
@@ -356,6 +362,13 @@ void do_paraview(S& s, const Command& c) {
   if (s.paraview_every > 0) s.snapshot();
 }
 void do_series(S& s, const Command& c) { s.series_every = c.integer(0); }
+void do_binder_model(S& s, const Command& c) {
+  const std::string line = s.temperature.load(s.eng(), c, fs::path(s.deck.file).parent_path().string());
+  s.log->line(fmt::format("{:>5}: {}", c.line, line));
+}
+void do_cohlaw(S& s, const Command& c) { s.temperature.cohesion_law(c); }
+void do_expansion(S& s, const Command& c) { s.temperature.expansion(c); }
+void do_temperature(S& s, const Command& c) { s.log->line(fmt::format("{:>5}: {}", c.line, s.temperature.apply(s.eng(), c))); }
 
 // The table from commands to engine calls, in CommandId order.
 struct Binding {
@@ -376,6 +389,8 @@ constexpr Binding kHandlers[] = {
     {CommandId::Wall, do_refused},      {CommandId::TwoD, do_twod},         {CommandId::Stop, do_stop},
     {CommandId::Binder, do_binder},     {CommandId::Constants, do_constants}, {CommandId::Tension, do_tension},
     {CommandId::Seed, do_seed},         {CommandId::Paraview, do_paraview}, {CommandId::Series, do_series},
+    {CommandId::Bmodel, do_binder_model}, {CommandId::Isotherms, do_binder_model}, {CommandId::Cohlaw, do_cohlaw},
+    {CommandId::Expansion, do_expansion}, {CommandId::Temperature, do_temperature},
 };
 static_assert(std::size(kHandlers) == command_count, "every command needs an engine binding");
 constexpr bool bindings_in_order() {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "deck/commands.hpp"
+#include "deck/temperature.hpp"
 #include "dem/engine.hpp"
 
 namespace asbal::deck {
@@ -13,6 +14,7 @@ namespace {
 constexpr std::size_t kMaxErrors = 20;       // listed; the rest are counted
 constexpr long kMaxCycles = 1'000'000'000;   // CYCLE n: at 10^4 cycles/s, a day
 constexpr long kMaxDiscard = 100'000'000;    // GEN SEED n, about a second of the generator
+constexpr double kMaxBinderSetting = 1e6;    // BMODEL/ISOTHERMS LN, LS (lengths), MASTIC (a factor)
 
 constexpr Keyword kServoKeys[] = {{"S0", "S0"},   {"S1MS2", "S1MS2"}, {"S11", "S11"},
                                   {"S22", "S22"}, {"S33", "S33"},     {"RING", "RING"}};
@@ -83,7 +85,11 @@ std::string take_number(const ArgSpec& a, const std::string& w, long nball, Comm
   return {};
 }
 
-std::string take_servo(const std::vector<std::string>& w, std::size_t& pos, Command& c) {
+// KEY=value words to the end of the line: the servo targets (keys empty) or a command's settings.
+std::string take_servo(const std::vector<std::string>& w, std::size_t& pos, Command& c,
+                       std::span<const Keyword> keys = {}) {
+  const bool servo = keys.empty();
+  if (servo) keys = kServoKeys;
   while (pos < w.size()) {
     std::string word = w[pos];
     std::string key, value;
@@ -98,8 +104,9 @@ std::string take_servo(const std::vector<std::string>& w, std::size_t& pos, Comm
       if (value.empty() && pos + 1 < w.size()) value = w[++pos];
     }
     std::string k = to_upper(key);
-    auto m = match_keyword(k, kServoKeys);
-    if (m.index < 0 || k != kServoKeys[m.index].name) {
+    auto m = match_keyword(k, keys);
+    if (m.index < 0 || k != keys[m.index].name) {
+      if (!servo) return fmt::format("unknown setting '{}': expected one of {} as KEY=value", excerpt(key), names_of(keys));
       std::string hint = (k == "SO") ? " (S0 is S-zero)" : "";
       return fmt::format("unknown servo quantity '{}'{}: expected one of {} as KEY=value", excerpt(key), hint,
                          "S0, S1MS2, S11, S22, S33");
@@ -107,9 +114,10 @@ std::string take_servo(const std::vector<std::string>& w, std::size_t& pos, Comm
     if (k == "RING")
       return "RING (ring-shear principal-axis servo) is not supported by this engine";
     auto v = parse_real(value);
-    if (!v) return fmt::format("servo target '{}': expected a number, got '{}'", k, excerpt(value));
+    const char* what = servo ? "servo target" : "setting";
+    if (!v) return fmt::format("{} '{}': expected a number, got '{}'", what, k, excerpt(value));
     for (const auto& t : c.servo)
-      if (t.key == k) return fmt::format("servo target '{}' given twice", k);
+      if (t.key == k) return fmt::format("{} '{}' given twice", what, k);
     c.servo.push_back({k, *v});
     ++pos;
   }
@@ -163,6 +171,9 @@ FormResult try_form(const CommandSpec& spec, const Form& form, const std::vector
       case ArgKind::Servo:
         err = take_servo(w, pos, r.cmd);
         break;
+      case ArgKind::Settings:
+        err = take_servo(w, pos, r.cmd, a.keywords);
+        break;
       default:
         err = take_number(a, w[pos], nball, r.cmd);
         ++pos;
@@ -200,6 +211,30 @@ std::string check_range(long v, long max, std::string_view what) {
   return fmt::format("{} = {} is out of range (expected at most {})", what, v, max);
 }
 
+// The temperature commands' values that the deck alone tells (src/deck/temperature.hpp).
+std::string check_temperature_command(const Command& c) {
+  try {
+    switch (c.id) {
+      case CommandId::Temperature:
+        check_temperature(c.real(0), "T");
+        break;
+      case CommandId::Cohlaw:
+        CohesionLaw{c.real(0), c.real(3), c.real(4)}.validate();
+        break;
+      case CommandId::Expansion:
+        ExpansionLaw{c.real(0), c.real(1)}.validate();
+        break;
+      default:
+        for (const auto& t : c.servo)
+          if (!(t.value > 0 && t.value <= kMaxBinderSetting))
+            return fmt::format("{} = {:g}: expected a positive number (at most {:g})", t.key, t.value, kMaxBinderSetting);
+    }
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
 // Checks that need the whole command.
 std::string check_command(const Command& c) {
   switch (c.id) {
@@ -213,6 +248,12 @@ std::string check_command(const Command& c) {
                                 : check_range(c.integer(0), dem::kMaxParticles, "n (particles)");
     case CommandId::Cycle:
       return check_range(c.integer(0), kMaxCycles, "n (cycles of one CYCLE command)");
+    case CommandId::Bmodel:
+    case CommandId::Isotherms:
+    case CommandId::Cohlaw:
+    case CommandId::Expansion:
+    case CommandId::Temperature:
+      return check_temperature_command(c);
     default:
       break;
   }
