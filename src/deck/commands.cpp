@@ -23,7 +23,8 @@ constexpr Keyword kProbe[] = {{"E11", "E11"}, {"E22", "E22"}, {"E33", "E33"},
                               {"E1M2", "E1M2"}, {"E2M3", "E2M3"}, {"E3M1", "E3M1"}};
 constexpr Keyword kBinder[] = {{"EXACT", "E"}, {"ASBAL1995", "A"}};
 constexpr Keyword kConstants[] = {{"AS-GIVEN", "A"}, {"FILM", "F"}};
-constexpr Keyword kBinderSettings[] = {{"LN", "LN"}, {"LS", "LS"}, {"MASTIC", "MASTIC"}};
+constexpr Keyword kBinderSettings[] = {{"LN", "LN"}, {"LS", "LS"}, {"MASTIC", "MASTIC"}, {"DIGITS", "DIGITS"}};
+constexpr Keyword kExpansionSettings[] = {{"DECIMALS", "DECIMALS"}};
 constexpr Keyword kTemperatureParts[] = {{"BINDER", "B"}, {"COHESION", "C"}, {"RADII", "R"}};
 
 using K = ArgKind;
@@ -105,11 +106,12 @@ std::vector<CommandSpec> build_table() {
       {C::Seed, "SEED", "SEE", {all({cnt("n")})}, "n"},
       {C::Paraview, "PARAVIEW", "PARA", {all({cnt("interval")})}, "interval (cycles; 0 = off)"},
       {C::Series, "SERIES", "SER", {all({cnt("interval")})}, "interval (cycles; 0 = at PRINT only)"},
-      {C::Bmodel, "BMODEL", "BM", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor]"},
-      {C::Isotherms, "ISOTHERMS", "ISO", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor]"},
+      {C::Bmodel, "BMODEL", "BM", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor] [DIGITS=n]"},
+      {C::Isotherms, "ISOTHERMS", "ISO", binder_forms(), "file [isurf jsurf] [LN=length] [LS=length] [MASTIC=factor] [DIGITS=n]"},
       {C::Cohlaw, "COHLAW", "COHL", {all({r("acoh"), sf("isurf"), sf("jsurf"), r("tref"), r("decade")})},
        "acoh isurf jsurf tref decade"},
-      {C::Expansion, "EXPANSION", "EXP", {all({r("alpha"), r("tref")})}, "alpha tref"},
+      {C::Expansion, "EXPANSION", "EXP", {upto(2, {r("alpha"), r("tref"), {"settings", K::Settings, kExpansionSettings}})},
+       "alpha tref [DECIMALS=n]"},
       {C::Temperature, "TEMPERATURE", "TEMP", {upto(1, {r("T"), {"parts", K::KeywordList, kTemperatureParts}})},
        "T [BINDER] [COHESION] [RADII]"},
   };

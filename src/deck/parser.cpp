@@ -1,4 +1,5 @@
 // parse_deck: the whole deck is checked against the command table before anything runs.
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -223,11 +224,18 @@ std::string check_temperature_command(const Command& c) {
         break;
       case CommandId::Expansion:
         ExpansionLaw{c.real(0), c.real(1)}.validate();
+        if (const double* n = c.setting("DECIMALS"); n && !(*n >= 0 && *n <= kMaxDecimals && *n == std::floor(*n)))
+          return fmt::format("DECIMALS = {:g}: expected an integer 0-{}", *n, kMaxDecimals);
         break;
       default:
-        for (const auto& t : c.servo)
-          if (!(t.value > 0 && t.value <= kMaxBinderSetting))
+        for (const auto& t : c.servo) {
+          if (t.key == "DIGITS") {
+            if (!(t.value >= 1 && t.value <= kMaxDigits && t.value == std::floor(t.value)))
+              return fmt::format("DIGITS = {:g}: expected an integer 1-{}", t.value, kMaxDigits);
+          } else if (!(t.value > 0 && t.value <= kMaxBinderSetting)) {
             return fmt::format("{} = {:g}: expected a positive number (at most {:g})", t.key, t.value, kMaxBinderSetting);
+          }
+        }
     }
   } catch (const std::invalid_argument& e) {
     return e.what();

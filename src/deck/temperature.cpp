@@ -1,6 +1,8 @@
 #include "deck/temperature.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -43,6 +45,14 @@ rheology::Burgers dissertation_burgers(const rheology::SweepData& sweep, double 
   return rheology::to_burgers(rheology::to_two_parallel_maxwell(s, rheology::Convention::pace));
 }
 
+double round_digits(double x, int n) {
+  return n <= 0 ? x : std::strtod(fmt::format("{:.{}e}", x, std::min(n, kMaxDigits) - 1).c_str(), nullptr);
+}
+
+double round_decimals(double x, int n) {
+  return n < 0 ? x : std::strtod(fmt::format("{:.{}f}", x, std::min(n, kMaxDecimals)).c_str(), nullptr);
+}
+
 dem::PronyBinder prony_binder(const rheology::PronySeries& s, double factor) {
   if (s.terms.size() > static_cast<std::size_t>(dem::kMaxBinderTerms))
     throw std::invalid_argument(fmt::format("the Prony series has {} terms: the engine's element takes at most {}",
@@ -58,12 +68,16 @@ dem::PronyBinder prony_binder(const rheology::PronySeries& s, double factor) {
 
 rheology::Burgers TemperatureBinder::burgers_at(double T_C) const {
   const rheology::Burgers b = kind == Kind::isotherms ? dissertation_burgers(sweep, T_C) : model.burgers_at(T_C);
-  return {b.E1 * mastic, b.eta1 * mastic, b.E2 * mastic, b.eta2 * mastic};
+  auto at = [&](double v) { return round_digits(v * mastic, digits); };
+  return {at(b.E1), at(b.eta1), at(b.E2), at(b.eta2)};
 }
 
 rheology::PronySeries TemperatureBinder::prony_at(double T_C) const {
   rheology::PronySeries s = model.prony_at(T_C);
-  for (auto& t : s.terms) t.strength_Pa *= mastic;
+  for (auto& t : s.terms) {
+    t.strength_Pa = round_digits(t.strength_Pa * mastic, digits);
+    t.time_s = round_digits(t.time_s, digits);
+  }
   return s;
 }
 

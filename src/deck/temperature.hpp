@@ -21,6 +21,13 @@ inline constexpr long kMaxBinderFileBytes = 1 << 20;
 // Throws std::invalid_argument naming `what` unless T is finite and within the bounds above.
 void check_temperature(double T_C, const char* what);
 
+// x as a deck that printed it would give it back: to n significant digits (round_digits) or to n
+// decimal places (round_decimals), correctly rounded both ways; n = 0 (digits) or −1 (decimals): x.
+// For decks that must reproduce runs whose constants were printed into them.
+inline constexpr int kMaxDigits = 17, kMaxDecimals = 12;
+double round_digits(double x, int n);
+double round_decimals(double x, int n);
+
 // The dissertation's route (Chapter 4, Appendix H): the isotherm at T fitted by two parallel Maxwell
 // units exact at its first two frequencies (PACE's fit: 10 and 5 Hz of AAB-1), in PACE's convention
 // (E = 2 × mode strength, as Table 4.2), converted to the Burgers element: E1, λ1, E2, λ2 (Pa, Pa·s).
@@ -40,6 +47,7 @@ struct TemperatureBinder {
   rheology::BinderModel model;    // kind model
   rheology::SweepData sweep;      // kind isotherms
   double mastic = 1;              // stiffening of the binder by the fines: every modulus × mastic
+  int digits = 0;                 // > 0: the material constants at T rounded to so many digits
   // CONSTANTS AS-GIVEN: contact constant = material modulus × length (normal, shear; the deck's
   // length unit). Unset: the deck must use CONSTANTS FILM, where the engine takes A_pap/Lmin.
   std::optional<double> length_n, length_s;
@@ -74,7 +82,9 @@ struct CohesionLaw {
 struct ExpansionLaw {
   double alpha_per_C = 0;
   double Tref_C = 25;
+  int decimals = -1;                // >= 0: the radii rounded to so many decimal places
   double factor(double T_C) const;  // 1 + α (T − Tref): at least 0.65 within the bounds of validate()
+  double radius(double r_ref, double T_C) const { return round_decimals(r_ref * factor(T_C), decimals); }
   void validate() const;
 };
 

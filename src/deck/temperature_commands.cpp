@@ -65,6 +65,7 @@ std::string TemperatureSettings::load(const dem::Engine& e, const Command& c, co
   if (const double* v = c.setting("LN")) b->length_n = *v;
   if (const double* v = c.setting("LS")) b->length_s = *v;
   if (const double* v = c.setting("MASTIC")) b->mastic = *v;
+  if (const double* v = c.setting("DIGITS")) b->digits = static_cast<int>(*v);
   if (b->length_n.has_value() != b->length_s.has_value())
     throw std::invalid_argument("expected both LN and LS (the lengths of the normal and the shear binder) or neither");
   std::vector<Pair> pairs;
@@ -100,6 +101,7 @@ void TemperatureSettings::cohesion_law(const Command& c) {
 
 void TemperatureSettings::expansion(const Command& c) {
   ExpansionLaw law{c.real(0), c.real(1)};
+  if (const double* v = c.setting("DECIMALS")) law.decimals = static_cast<int>(*v);
   law.validate();
   expansion_ = law;
 }
@@ -147,12 +149,11 @@ std::string TemperatureSettings::apply(dem::Engine& e, const Command& c) const {
     log += fmt::format(" pair {} {}: binder cohesion {:.6g} Pa;", pair.first, pair.second, acoh);
   }
   if (want_radii && expansion_) {
-    const double f = expansion_->factor(T);
     for (int k = 1; k <= dem::kTypes; ++k) {
       const double r = r_ref_[static_cast<std::size_t>(k - 1)];
-      if (r > 0) e.set_radius(k, r * f);
+      if (r > 0) e.set_radius(k, expansion_->radius(r, T));
     }
-    log += fmt::format(" radii x {:.9g} (RADIUS at {:g} C);", f, expansion_->Tref_C);
+    log += fmt::format(" radii x {:.9g} (RADIUS at {:g} C);", expansion_->factor(T), expansion_->Tref_C);
   }
   log.pop_back();
   return log;

@@ -46,8 +46,18 @@ Scale Scale::quick() {
 namespace {
 
 std::string num(double v) { return fmt::format("{:.6g}", v); }
-std::string burgers_fields(const rheology::Burgers& b) {
-  return fmt::format("{:.5e} {:.5e} {:.5e} {:.5e}", b.E1, b.eta1, b.E2, b.eta2);
+
+// The temperature commands' arguments (shortest round-trip numbers: the decks get the constants'
+// doubles): ISOTHERMS' file, COHLAW's law for the pair 1 1, EXPANSION's law. The binder constants
+// and radii are rounded as the decks printed them before the temperature commands (6 digits, 6
+// decimals), so that the runs and the report stay as they were (to the bit).
+constexpr int kBinderDigits = 6, kRadiusDecimals = 6;
+void temperature_fields(Fields& f, const PlanOptions& opt, double T_C) {
+  const deck::CohesionLaw& c = kCohesionLaw;
+  f["T"] = fmt::format("{}", T_C);
+  f["SWEEP"] = opt.sweep_file;
+  f["COHLAW"] = fmt::format("{} 1 1 {} {}", c.acoh_ref, c.Tref_C, c.degrees_per_decade);
+  f["DIGITS"] = std::to_string(kBinderDigits);
 }
 
 RunSpec constant_p(const Scale& sc, int seed, bool exact, double lmin, bool extension, Group g) {
@@ -117,12 +127,11 @@ std::vector<RunSpec> plan_runs(const PlanOptions& opt, const std::vector<Tempera
                                             exact ? "EXACT" : "ASBAL1995", seed)},
                       {"BINDER", exact ? "EXACT" : "ASBAL1995"},
                       {"SEED", std::to_string(seed)},
-                      {"R1", fmt::format("{:.6f}", t.r1_mm)},
-                      {"R2", fmt::format("{:.6f}", t.r2_mm)},
-                      {"BURGERS", burgers_fields(t.burgers)},
-                      {"COH", fmt::format("{:.3g}", t.cohesion_Pa)},
+                      {"EXPANSION", fmt::format("{} {} DECIMALS={}", kExpansionLaw.alpha_per_C, kExpansionLaw.Tref_C,
+                                                kRadiusDecimals)},
                       {"SERVO", unconfined ? "S11=0 S22=0" : "S0=-3E5"},
                       {"TEST", std::to_string(sc.temperature_test)}};
+          temperature_fields(r.fields, opt, t.T_C);
           runs.push_back(r);
         }
     }
@@ -130,7 +139,6 @@ std::vector<RunSpec> plan_runs(const PlanOptions& opt, const std::vector<Tempera
   // The rest period: one seed, the 5 °C and 25 °C binders, both integrations.
   for (const auto& t : temperature) {
     if (t.T_C != 5 && t.T_C != 25) continue;
-    const TemperatureInputs* t25 = &t;
     for (bool exact : {false, true}) {
       RunSpec r;
       r.group = Group::Rest;
@@ -144,10 +152,9 @@ std::vector<RunSpec> plan_runs(const PlanOptions& opt, const std::vector<Tempera
                                         exact ? "EXACT" : "ASBAL1995")},
                   {"BINDER", exact ? "EXACT" : "ASBAL1995"},
                   {"SEED", "1995"},
-                  {"BURGERS", burgers_fields(t25->burgers)},
-                  {"COH", fmt::format("{:.3g}", t25->cohesion_Pa)},
                   {"LOAD", std::to_string(sc.rest_load)},
                   {"REST", std::to_string(sc.rest_hold)}};
+      temperature_fields(r.fields, opt, t.T_C);
       runs.push_back(r);
     }
   }

@@ -48,6 +48,7 @@ struct PlanOptions {
   int seeds = 3;              // seeds 1995, 1996, ...
   Scale scale = Scale::full();
   std::vector<double> temperatures{5, 15, 25, 35};
+  std::string sweep_file = "data/aab1_frequency_sweep.csv";  // the isotherms the temperature decks fit (ISOTHERMS)
 };
 
 // Every run of the validation; `temperature` holds the inputs at each of opt.temperatures.

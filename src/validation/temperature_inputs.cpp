@@ -1,7 +1,5 @@
 #include "validation/temperature_inputs.hpp"
 
-#include <cmath>
-
 #include "rheology/prony.hpp"
 
 namespace asbal::validation {
@@ -14,8 +12,8 @@ TemperatureInputs temperature_inputs(const rheology::SweepData& sweep, double T_
   t.rms_misfit = rheology::rms_relative_residual(s, pts);
   t.two_maxwell = rheology::to_two_parallel_maxwell(s, rheology::Convention::pace);
   t.burgers = rheology::to_burgers(t.two_maxwell);
-  t.cohesion_Pa = 1e5 * std::pow(10.0, -(T_C - 25.0) / 10.0);
-  const double f = 1 + kExpansionPerC * (T_C - kRadiusReferenceC);
+  t.cohesion_Pa = kCohesionLaw.at(T_C);
+  const double f = kExpansionLaw.factor(T_C);
   t.r1_mm = 10 * f;
   t.r2_mm = 15 * f;
   return t;

@@ -27,10 +27,11 @@ Validation run_validation(const ValidateOptions& opt) {
   v.options = opt;
   v.scale = opt.quick ? Scale::quick() : Scale::full();
   v.seeds = opt.quick ? 1 : opt.seeds;
-  const auto sweep = rheology::read_sweep_file((fs::path(opt.source_dir) / "data" / "aab1_frequency_sweep.csv").string());
+  PlanOptions po;
+  po.sweep_file = fs::absolute(fs::path(opt.source_dir) / "data" / "aab1_frequency_sweep.csv").lexically_normal().string();
+  const auto sweep = rheology::read_sweep_file(po.sweep_file);
   for (double T : {5.0, 15.0, 25.0, 35.0}) v.temperature.push_back(temperature_inputs(sweep, T));
 
-  PlanOptions po;
   po.seeds = v.seeds;
   po.scale = v.scale;
   std::vector<RunSpec> specs;
