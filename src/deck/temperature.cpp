@@ -86,14 +86,14 @@ double TemperatureBinder::log_shift(double T_C) const { return kind == Kind::mod
 double TemperatureBinder::contact_factor(bool shear, bool film) const {
   const std::optional<double>& l = shear ? length_s : length_n;
   if (film) {
-    if (l) throw std::invalid_argument("LENGTHS are for CONSTANTS AS-GIVEN: with CONSTANTS FILM the engine turns "
+    if (l) throw std::invalid_argument("LN and LS are for CONSTANTS AS-GIVEN: with CONSTANTS FILM the engine turns "
                                        "the moduli into contact constants by A_pap/Lmin itself");
     return 1.0;
   }
   if (!l)
-    throw std::invalid_argument(fmt::format("{}: the binder's moduli are in Pa: expected CONSTANTS FILM, or LENGTHS "
-                                            "ln ls on its command (contact constant = modulus × length; the "
-                                            "dissertation's decks: LENGTHS 1 1)",
+    throw std::invalid_argument(fmt::format("{}: the binder's moduli are in Pa: expected CONSTANTS FILM, or LN= and "
+                                            "LS= on its BMODEL/ISOTHERMS command (contact constant = modulus × "
+                                            "length; the dissertation's decks: LN=1 LS=1)",
                                             file));
   return *l;
 }

@@ -294,9 +294,11 @@ ReportFiles write_report(const Validation& v, double total_seconds) {
     body("At each temperature the driver reads `data/aab1_frequency_sweep.csv`, fits the isotherm's E' and E'' "
          "(E* = 3 G*) exactly at 10 and 5 Hz (`rheology::fit_prony_exact2`, PACE's fit), reports the two Maxwell "
          "units in PACE's convention (E = 2 × mode strength, Appendix G's E column, the one Table 4.2 converted) "
-         "and converts them to the Burgers element (`rheology::to_burgers`, Appendix H). Those four numbers are "
-         "written into the generated deck as the binder of `NORMAL` and `SHEAR` (contact constants as given, as "
-         "ASBAL did). Cohesion 1e7, 1e6, 1e5, 1e4 Pa at 5, 15, 25, 35 °C; Lmin 0.4 mm.\n");
+         "and converts them to the Burgers element (`rheology::to_burgers`, Appendix H). The decks compute the "
+         "same four numbers themselves (`ISOTHERMS` of the sweep, then `TEMPERATURE T`: docs/deck.md, "
+         "\"Temperature\") and set them as the binder of `NORMAL` and `SHEAR` (the moduli in Pa as contact "
+         "constants, `LN=1 LS=1`, as ASBAL did; `DIGITS=6` as the decks printed them before). Cohesion by "
+         "`COHLAW 1E5 1 1 25 10`: 1e7, 1e6, 1e5, 1e4 Pa at 5, 15, 25, 35 °C; Lmin 0.4 mm.\n");
     const auto& printed = rheology::aab1::printed_table_4_2();
     body("| T (°C) | Ei (Pa) | Vi (Pa·s) | Eii (Pa) | Vii (Pa·s) | E1 (Pa) | λ1 (Pa·s) | E2 (Pa) | λ2 (Pa·s) | rms misfit over the sweep |");
     body("|---|---|---|---|---|---|---|---|---|---|");
@@ -316,7 +318,7 @@ ReportFiles write_report(const Validation& v, double total_seconds) {
          "(which the data reproduce: Eii above), so it is not used. At 15–35 °C the fit agrees with the printed "
          "row to its two digits.\n");
     body("Radii: thermal expansion with one coefficient, the stated 14.4e-6 /°C of quartzite, about 25 °C "
-         "(r = r25 (1 + α (T − 25))). Table 4.3's radii match no single coefficient (5 and 15 °C imply about "
+         "(r = r25 (1 + α (T − 25)); `EXPANSION 14.4E-6 25`, then `TEMPERATURE T RADII` before the packing). Table 4.3's radii match no single coefficient (5 and 15 °C imply about "
          "1.4e-6 /°C, 35 °C about 5e-6 /°C); the effect on the results is far below the seed-to-seed spread.\n");
     body("| T (°C) | cohesion (Pa) | size 1 radius (mm) | size 2 radius (mm) | Table 4.3 radii (mm) |");
     body("|---|---|---|---|---|");
