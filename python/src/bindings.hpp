@@ -23,6 +23,7 @@ void bind_engine(py::module_& m, py::class_<PyEngine>& cls);
 void bind_engine_setters(py::class_<PyEngine>& cls);
 void bind_arrays(py::class_<PyEngine>& cls);
 void bind_rheology(py::module_& m);
+void bind_temperature(py::module_& m);
 
 // The end-of-cycle measurement as a dict, keyed as the CSV columns of a run (same values).
 py::dict measurement_dict(const dem::Measurement& m);

@@ -21,4 +21,5 @@ other Python threads (and other engines) run meanwhile.)doc");
   bind_engine_setters(engine);
   bind_arrays(engine);
   bind_rheology(m);
+  bind_temperature(m);
 }

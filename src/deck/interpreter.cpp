@@ -363,6 +363,7 @@ void do_paraview(S& s, const Command& c) {
 }
 void do_series(S& s, const Command& c) { s.series_every = c.integer(0); }
 void do_binder_model(S& s, const Command& c) {
+  if (s.opt.plain_file_names) (void)s.resolve(c.words.at(0));  // untrusted decks: plain names only
   const std::string line = s.temperature.load(s.eng(), c, fs::path(s.deck.file).parent_path().string());
   s.log->line(fmt::format("{:>5}: {}", c.line, line));
 }

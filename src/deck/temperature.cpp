@@ -19,6 +19,8 @@ constexpr double kMaxExpansionPerC = 1e-3;  // aggregates: about 1e-5 /°C
 
 void check_file_size(const std::string& path) {
   std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(fmt::format("{}: expected a regular file", path));
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot read the file: {}", path, ec.message()));
   if (bytes > static_cast<std::uintmax_t>(kMaxBinderFileBytes))

@@ -43,6 +43,9 @@ const std::map<CommandId, std::string> kSample = {
     {CommandId::Binder, "ASBAL1995"},     {CommandId::Constants, "FILM"},
     {CommandId::Tension, "OFF"},          {CommandId::Seed, "12345"},
     {CommandId::Paraview, "100"},         {CommandId::Series, "10"},
+    {CommandId::Bmodel, "m.json 1 1 LN=1 LS=1"}, {CommandId::Isotherms, "s.csv MASTIC=2"},
+    {CommandId::Cohlaw, "1E5 1 1 25 10"}, {CommandId::Expansion, "14.4E-6 25 DECIMALS=6"},
+    {CommandId::Temperature, "25 BINDER RADII"},
 };
 
 TEST(DeckLexer, FortranReals) {
