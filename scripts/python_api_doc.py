@@ -13,6 +13,7 @@ import asbal
 import asbal.rheology
 import asbal.sweep
 import asbal.sweep_spec
+import asbal.temperature
 
 DOC = pathlib.Path(__file__).resolve().parents[1] / "docs" / "python.md"
 
@@ -20,7 +21,8 @@ DOC = pathlib.Path(__file__).resolve().parents[1] / "docs" / "python.md"
 def clean(text):
     text = inspect.cleandoc(text or "")
     text = re.sub(r"self: (asbal\._core\.[\w.]+|object),? ?", "", text)
-    return text.replace("asbal._core.rheology.", "").replace("asbal._core.", "")
+    text = text.replace("asbal._core.rheology.", "").replace("asbal._core.temperature.", "")
+    return text.replace("asbal._core.", "")
 
 
 def entry(name, obj):
@@ -64,6 +66,8 @@ def reference():
                  "MasterCurve", "SweepData", "read_sweep", "sweep_frame", "sweep_from_frame", "master_curve_points",
                  "fit_master_curve", "extensional", "fit_prony", "fit_prony_exact2", "PronySeries",
                  "TwoParallelMaxwell", "to_burgers", "to_two_parallel_maxwell", "prony_to_two_parallel_maxwell"]),
+        section("asbal.temperature", asbal.temperature,
+                ["Binder", "dissertation_burgers", "prony_binder", "CohesionLaw", "ExpansionLaw", "set_burgers"]),
         section("asbal.sweep", asbal.sweep, ["run_sweep", "load_spec", "table", "figures", "run_task", "SpecError"]),
     ]
     body = "\n".join(parts)
