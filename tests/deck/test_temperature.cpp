@@ -86,6 +86,28 @@ TEST(DeckTemperature, LengthsMasticAndDigitsScaleTheMaterialConstants) {
   EXPECT_NEAR(p.bn.E1, 2 * 3 * 1.53e9, 0.05 * 2 * 3 * 1.53e9);  // Table 4.2 at 15 °C
 }
 
+// DIGITS=6 and DECIMALS=6 give the validation decks the doubles that its decks had written in before
+// the temperature commands ("{:.5e}" binder constants, "{:.6f}" radii), at every temperature.
+TEST(DeckTemperature, RoundingGivesThePrintedConstantsBack) {
+  const auto sweep = rheology::read_sweep_file(kSweep);
+  for (double T : {5.0, 15.0, 25.0, 35.0}) {
+    const std::string deck = fmt::format(
+        "START 100 100 100 8 20 0\nr\nEXPANSION 14.4E-6 25 DECIMALS=6\nRAD 10 1\nRAD 15 2\nTEMPERATURE {} RADII\n"
+        "NO 2E8 1 1 2E6 2E5 2E4 2E2\nSH 1E8 1 1 2E6 2E5 2E4 2E2\nISOTHERMS {} LN=1 LS=1 DIGITS=6\nTEMPERATURE {} BINDER\n",
+        T, kSweep, T);
+    const dem::Engine e = run_deck(deck, scratch_dir(fmt::format("round{}", T)));
+    const validation::TemperatureInputs t = validation::temperature_inputs(sweep, T);
+    auto printed = [](double x) { return std::stod(fmt::format("{:.5e}", x)); };
+    const auto& b = e.surface_pair(1, 1).bn;
+    EXPECT_EQ(b.E1, printed(t.burgers.E1)) << T;
+    EXPECT_EQ(b.eta1, printed(t.burgers.eta1)) << T;
+    EXPECT_EQ(b.E2, printed(t.burgers.E2)) << T;
+    EXPECT_EQ(b.eta2, printed(t.burgers.eta2)) << T;
+    EXPECT_EQ(e.size_type(1).radius, std::stod(fmt::format("{:.6f}", t.r1_mm))) << T;
+    EXPECT_EQ(e.size_type(2).radius, std::stod(fmt::format("{:.6f}", t.r2_mm))) << T;
+  }
+}
+
 // The model's Prony terms at T: times × 10^log a(T) (the file's free shift table), strengths as given.
 TEST(DeckTemperature, PronyTimesAreShiftedByTheModelsShiftFactor) {
   const std::string dir = scratch_dir("prony");
