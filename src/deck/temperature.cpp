@@ -28,6 +28,14 @@ void check_file_size(const std::string& path) {
                                          kMaxBinderFileBytes));
 }
 
+TemperatureBinder of_file(TemperatureBinder::Kind kind, const std::string& path) {
+  check_file_size(path);
+  TemperatureBinder b;
+  b.kind = kind;
+  b.file = path;
+  return b;
+}
+
 }  // namespace
 
 void check_temperature(double T_C, const char* what) {
@@ -101,10 +109,7 @@ double TemperatureBinder::contact_factor(bool shear, bool film) const {
 }
 
 TemperatureBinder load_binder_model(const std::string& path) {
-  check_file_size(path);
-  TemperatureBinder b;
-  b.kind = TemperatureBinder::Kind::model;
-  b.file = path;
+  TemperatureBinder b = of_file(TemperatureBinder::Kind::model, path);
   b.model = rheology::read_binder_model(path);
   if (b.prony() && b.model.prony.terms.size() > static_cast<std::size_t>(dem::kMaxBinderTerms))
     throw std::runtime_error(fmt::format("{}: /prony: {} terms: the engine's binder element takes at most {}", path,
@@ -113,10 +118,7 @@ TemperatureBinder load_binder_model(const std::string& path) {
 }
 
 TemperatureBinder load_isotherms(const std::string& path) {
-  check_file_size(path);
-  TemperatureBinder b;
-  b.kind = TemperatureBinder::Kind::isotherms;
-  b.file = path;
+  TemperatureBinder b = of_file(TemperatureBinder::Kind::isotherms, path);
   b.sweep = rheology::read_sweep_file(path);
   if (b.sweep.isotherms.empty()) throw std::runtime_error(fmt::format("{}: expected at least one isotherm", path));
   for (const auto& iso : b.sweep.isotherms)
