@@ -5,10 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "dem/contact_areas.hpp"
 #include "rheology/binder_model.hpp"
 #include "rheology/conversion.hpp"
 #include "rheology/prony.hpp"
@@ -131,6 +133,55 @@ TEST(DeckTemperature, PronyTimesAreShiftedByTheModelsShiftFactor) {
     EXPECT_EQ(p.ps.k[static_cast<std::size_t>(k)], E * 0.25) << k;
   }
   EXPECT_EQ(p.pn.k_inf, 0);
+}
+
+// 27 spheres (radius 5) on a cubic lattice 10.1 apart, every gap 0.1 < Lmin 0.4: 81 Type II contacts
+// that only the binder loads, compressed at a constant rate from rest.
+std::string lattice_deck(const std::string& temperatures) {
+  std::string d = "START 30.3 30.3 30.3 8 27 0\nlattice\nRAD 5 1\n";
+  for (double x : {5.05, 15.15, 25.25})
+    for (double y : {5.05, 15.15, 25.25})
+      for (double z : {5.05, 15.15, 25.25}) d += fmt::format("CREATE {} {} {} 1 1\n", x, y, z);
+  return d + "NO 2E8 1 1 2E6 2E5 2E4 2E2\nSH 1E8 1 1 2E6 2E5 2E4 2E2\nCOHE 0 1 1 0 0.4\nDENS 1000 1\nFRAC 0.05\n"
+             "GRID -1E-2 -1E-2 -1E-2 0 0 0\nCONSTANTS FILM\nBMODEL " + kModel + " 1 1\n" + temperatures;
+}
+
+// Through the engine's Prony element: at T each branch, driven from rest at the closing velocity
+// v = ed·D, carries (A_pap/Lmin) k τ a v (1 − e^(−t/(a τ))) with a = 10^log a(T) of the file, so the mean
+// stress is −81 f D/(3 V). The cell's shrinking (0.6 % in D, 1.9 % in V) is what the 1.5 % allows.
+TEST(DeckTemperature, PronyBinderAtTwoTemperaturesThroughTheEngine) {
+  nlohmann::json j;
+  std::ifstream(kModel) >> j;
+  auto log_a = [&](double T) -> double {
+    for (const auto& p : j["shift"]["free"])
+      if (p["T_C"].get<double>() == T) return p["log_a"].get<double>();
+    return NAN;
+  };
+  std::map<double, double> s0;
+  for (double T : {15.0, 35.0}) {
+    const dem::Engine e = run_deck(lattice_deck(fmt::format("TEMPERATURE {} BINDER\nC 1000\n", T)),
+                                   scratch_dir(fmt::format("lattice{}", T)));
+    const dem::Measurement m = e.measure();
+    ASSERT_EQ(m.n_contacts, 81);
+    const double a = std::pow(10.0, log_a(T)), v = 1e-2 * 10.1, area_per_lmin = dem::binder_area(5, 5, 0.4) / 0.4;
+    double f = 0;
+    for (const auto& p : j["prony"]) {
+      const double k = p["E_Pa"].get<double>(), tau = p["tau_s"].get<double>() * a;
+      f += area_per_lmin * k * tau * v * -std::expm1(-m.time / tau);
+    }
+    const double want = -81 * f * 10.1 / (3 * 30.3 * 30.3 * 30.3);
+    EXPECT_NEAR(m.s0 / want, 1, 0.015) << T << " °C: s0 " << m.s0 << ", the element's " << want;
+    s0[T] = m.s0;
+  }
+  EXPECT_GT(s0[15] / s0[35], 7);  // the binder is about 8 times stiffer at 15 °C at this rate
+  // one deck, one specimen, two temperatures: the times follow the last TEMPERATURE
+  const dem::Engine e = run_deck(lattice_deck("TEMPERATURE 15\nC 500\nTEMPERATURE 35\nC 500\n"), scratch_dir("both"));
+  const auto& terms = j["prony"];
+  for (std::size_t k = 0; k < terms.size(); ++k)
+    EXPECT_NEAR(e.surface_pair(1, 1).pn.tau[k] / terms[k]["tau_s"].get<double>(), std::pow(10.0, log_a(35)),
+                1e-12 * std::pow(10.0, log_a(35)));
+  EXPECT_TRUE(std::isfinite(e.measure().s0));
+  EXPECT_LT(e.measure().s0, 0);
 }
 
 // CONSTANTS FILM: the moduli go to the engine in Pa (it takes A_pap/Lmin, and E/3 in shear).
