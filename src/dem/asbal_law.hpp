@@ -15,7 +15,7 @@
 #include "dem/law/mohr_coulomb.hpp"
 #include "dem/law/no_tension.hpp"
 #include "dem/law/pair_forces.hpp"
-#include "dem/law/prony_element.hpp"
+#include "dem/law/prony_branches.hpp"
 #include "dem/law/stiffness_damping.hpp"
 #include "dem/law/turn.hpp"
 
@@ -45,32 +45,12 @@ inline void binder_elements(const PairConstants& c, const law::BinderStep& en, c
     binder_elements<false>(en, es, vn, vt, s);
 }
 
-// The Prony branches of both directions (history columns h: normal, then shear x, y, z), their sums
-// into the binder forces of s; a direction without them keeps what the Burgers element left.
+inline bool prepared_prony(const PairConstants& c, double dt) {
+  return c.prepared.dt == dt && law::same_terms(c.prepared.pn, c.prony_n) && law::same_terms(c.prepared.ps, c.prony_s);
+}
 inline void prony_elements(const law::PronyStep& en, const law::PronyStep& es, double vn, const Vec3& vt,
                            ContactState& s, double* h) {
-  if (en.m > 0) s.fn_bind = law::prony_advance(en, vn, h);
-  if (es.m > 0)
-    for (int i = 0; i < 3; ++i) s.fs_bind[i] = law::prony_advance(es, vt[i], h + en.m + i * es.m);
-}
-// p and q have the same terms in use (the first n).
-inline bool same_terms(const PronyBinder& p, const PronyBinder& q) {
-  if (p.n != q.n || p.k_inf != q.k_inf) return false;
-  for (int j = 0; j < p.n; ++j)
-    if (p.k[j] != q.k[j] || p.tau[j] != q.tau[j]) return false;
-  return true;
-}
-inline bool prepared_prony(const PairConstants& c, double dt) {
-  return c.prepared.dt == dt && same_terms(c.prepared.pn, c.prony_n) && same_terms(c.prepared.ps, c.prony_s);
-}
-// The shear branches (m per component) turned with the normal.
-inline void turn_branches(const law::Turn& turn, bool flipped, double* x, int m) {
-  double* y = x + m;
-  double* z = y + m;
-  if (flipped)
-    for (int j = 0; j < m; ++j) turn.project(x[j], y[j], z[j]);
-  else
-    for (int j = 0; j < m; ++j) turn.apply(x[j], y[j], z[j]);
+  law::prony_elements(en, es, vn, vt.x(), vt.y(), vt.z(), h, s.fn_bind, s.fs_bind.x(), s.fs_bind.y(), s.fs_bind.z());
 }
 
 inline void clear_forces(ContactState& s) {
@@ -121,7 +101,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     if constexpr (Binder) {
       turn_history(turn, flipped, s.fs_bind);
       turn_history(turn, flipped, s.uk_s);
-      if (ps > 0) turn_branches(turn, flipped, prony + pn, ps);
+      if (ps > 0) law::turn_branches(turn, flipped, prony + pn, ps);
     }
   }
   s.last_normal = n;
@@ -184,14 +164,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
-    std::fill_n(prony + pn, 3 * ps, 0.0);
+    law::slip_branches(prony + pn, 3 * ps, true, 0.0);
     fs.setZero();
   } else if (slip.scale != 0) {
     slip.set_ratio();
     for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
       for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
-      for (int j = pn; j < pw; ++j) prony[j] = slip.slid(prony[j]);
+      law::slip_branches(prony + pn, 3 * ps, false, slip.ratio);  // (as slid() scales)
       fs = s.fs_agg + s.fs_bind;
     } else {
       fs = s.fs_agg;

@@ -14,6 +14,7 @@
 #include "dem/law/mohr_coulomb.hpp"
 #include "dem/law/no_tension.hpp"
 #include "dem/law/pair_forces.hpp"
+#include "dem/law/prony_branches.hpp"
 #include "dem/law/stiffness_damping.hpp"
 #include "dem/law/turn.hpp"
 #include "dem/pair_store.hpp"
@@ -29,6 +30,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
                                                     ElasticLaneOutput& out) {
   constexpr bool binder = B != LaneBinder::None;
   constexpr bool exact = B == LaneBinder::Exact;
+  constexpr bool prony = B == LaneBinder::Prony;  // (its branches advanced before: out.pg)
   double* FN = in.fn + k0;
   double* FX = in.fsx + k0;
   double* FY = in.fsy + k0;
@@ -84,17 +86,21 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       const double was = last != 0 ? 1.0 : 0.0;
       gx0 = BX[i], gy0 = BY[i], gz0 = BZ[i], hx0 = KX[i], hy0 = KY[i], hz0 = KZ[i];
       bf0 = BF[i], bu0 = BU[i];
-      gn = was != 0 ? bf0 : 0.0;
-      gu = was != 0 ? bu0 : 0.0;
-      double x1 = gx0, y1 = gy0, z1 = gz0, u1 = hx0, v1 = hy0, w1 = hz0;
-      turning.apply(x1, y1, z1);
-      turning.apply(u1, v1, w1);
-      gx = was != 0 ? (turn ? x1 : gx0) : 0.0;
-      gy = was != 0 ? (turn ? y1 : gy0) : 0.0;
-      gz = was != 0 ? (turn ? z1 : gz0) : 0.0;
-      hx = was != 0 ? (turn ? u1 : hx0) : 0.0;
-      hy = was != 0 ? (turn ? v1 : hy0) : 0.0;
-      hz = was != 0 ? (turn ? w1 : hz0) : 0.0;
+      if constexpr (prony) {
+        gn = out.pg[0][i], gx = out.pg[1][i], gy = out.pg[2][i], gz = out.pg[3][i];
+      } else {
+        gn = was != 0 ? bf0 : 0.0;
+        gu = was != 0 ? bu0 : 0.0;
+        double x1 = gx0, y1 = gy0, z1 = gz0, u1 = hx0, v1 = hy0, w1 = hz0;
+        turning.apply(x1, y1, z1);
+        turning.apply(u1, v1, w1);
+        gx = was != 0 ? (turn ? x1 : gx0) : 0.0;
+        gy = was != 0 ? (turn ? y1 : gy0) : 0.0;
+        gz = was != 0 ? (turn ? z1 : gz0) : 0.0;
+        hx = was != 0 ? (turn ? u1 : hx0) : 0.0;
+        hy = was != 0 ? (turn ? v1 : hy0) : 0.0;
+        hz = was != 0 ? (turn ? w1 : hz0) : 0.0;
+      }
     }
 
     // Type I: the linear springs (Type II and None: no aggregate force)
@@ -111,12 +117,15 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     // the binder in Type I and II (none: a fresh history, zero), then no tension
     double ft = fn, sx1 = fx, sy1 = fy, sz1 = fz;  // total normal and shear force
     if constexpr (binder) {
-      law::binder_advance<exact>(bn, vn, gn, gu);
-      law::binder_advance<exact>(bs, tx, gx, hx);
-      law::binder_advance<exact>(bs, ty, gy, hy);
-      law::binder_advance<exact>(bs, tz, gz, hz);
+      if constexpr (!prony) {
+        law::binder_advance<exact>(bn, vn, gn, gu);
+        law::binder_advance<exact>(bs, tx, gx, hx);
+        law::binder_advance<exact>(bs, ty, gy, hy);
+        law::binder_advance<exact>(bs, tz, gz, hz);
+      }
       ft = fn + gn;
       const bool clear = (none != 0 ? 1.0 : (law::tension_cut(ft, no_tension) ? 1.0 : 0.0)) != 0;
+      if constexpr (prony) out.pmode[i] = clear ? 3.0 : 0.0;
       fn = clear ? 0.0 : fn;
       fx = clear ? 0.0 : fx;
       fy = clear ? 0.0 : fy;
@@ -147,6 +156,10 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       gx = slip.slid(gx);
       gy = slip.slid(gy);
       gz = slip.slid(gz);
+      if constexpr (prony) {
+        out.pmode[i] = out.pmode[i] != 0 ? 3.0 : (drop ? 2.0 : (scale ? 1.0 : 0.0));
+        out.pratio[i] = slip.ratio;
+      }
       sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = drop ? 0.0 : (scale ? fz + gz : sz1);
@@ -199,6 +212,55 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   out.trouble = trouble;
 }
 
+// The Prony branches of each lane in range (one contact at a time, its branches in the vector
+// units), as asbal_forces steps them: a new contact's zeroed, a contact out of Lmin cleared, the
+// shear branches turned with the normal, all advanced; their sums to out.pg for the law's pass. A
+// lane to be redone is left to the general law.
+__attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput& in, int k0, int n,
+                                                          ElasticLaneOutput& out) {
+  const law::PronyStep& en = *in.prony_n;
+  const law::PronyStep& es = *in.prony_s;
+  const int w = in.prony_width, pn = en.m, ps = es.m;
+  constexpr int kAhead = 4;  // rows fetched ahead: a contact's branches span several cache lines
+  for (int i = 0; i < n; ++i) {
+    if (i + kAhead < n && within_contact_range(out.dist[i + kAhead], out.ra[i + kAhead], out.rb[i + kAhead], in.lmin)) {
+      const double* q = in.prony + static_cast<long>(k0 + i + kAhead) * w;
+      for (int c = 0; c < w; c += 8) __builtin_prefetch(q + c, 1);
+    }
+    double fn = 0, fx = 0, fy = 0, fz = 0;
+    const double dist = out.dist[i], ra = out.ra[i], rb = out.rb[i];
+    if (out.redo[i] == 0 && within_contact_range(dist, ra, rb, in.lmin)) {
+      double* h = in.prony + static_cast<long>(k0 + i) * w;
+      const double last = out.last[i];
+      if (last == 0) std::fill_n(h, w, 0.0);
+      if (dist - (ra + rb) > in.lmin) {
+        std::fill_n(h, pn + 3 * ps, 0.0);
+      } else {
+        const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
+        const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+        if (last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz))
+          law::turn_branches(law::Turn(ox, oy, oz, nx, ny, nz), false, h + pn, ps);
+        law::prony_elements(en, es, out.vn[i], out.vt[0][i], out.vt[1][i], out.vt[2][i], h, fn, fx, fy, fz);
+      }
+    }
+    out.pg[0][i] = fn, out.pg[1][i] = fx, out.pg[2][i] = fy, out.pg[3][i] = fz;
+  }
+}
+
+// What the law's pass did to the binder forces, done to the branches.
+__attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& in, int k0, int n,
+                                                       const ElasticLaneOutput& out) {
+  const int w = in.prony_width, pn = in.prony_n->m, ps = in.prony_s->m;
+  for (int i = 0; i < n; ++i) {
+    if (out.redo[i] != 0 || out.flag[i] == 0 || out.pmode[i] == 0) continue;
+    double* h = in.prony + static_cast<long>(k0 + i) * w;
+    if (out.pmode[i] == 3)
+      std::fill_n(h, pn + 3 * ps, 0.0);
+    else
+      law::slip_branches(h + pn, 3 * ps, out.pmode[i] == 2, out.pratio[i]);
+  }
+}
+
 template <LaneBinder B, bool Cohesive>
 __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, double limit, int k0, int n,
                                                  ElasticLaneOutput& out) {
@@ -240,10 +302,12 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   }
 
   out.any_redo = any_redo;
+  if constexpr (B == LaneBinder::Prony) prony_branches(in, k0, n, out);
   if (any_redo != 0)
     law_pass<B, Cohesive, true>(in, limit, k0, n, out);
   else
     law_pass<B, Cohesive, false>(in, limit, k0, n, out);
+  if constexpr (B == LaneBinder::Prony) prony_after(in, k0, n, out);
 }
 
 // Without cohesion the contact areas are not evaluated (both sums leave fs_max as it is).
@@ -345,6 +409,11 @@ void exact_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n,
 ASBAL_LANE_CLONES
 void asbal1995_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
   lanes_for<LaneBinder::Asbal1995>(in, limit, k0, n, out);
+}
+
+ASBAL_LANE_CLONES __attribute__((flatten))  // (the branches' law/ pieces in each clone's vector units)
+void prony_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
+  lanes_for<LaneBinder::Prony>(in, limit, k0, n, out);
 }
 
 }  // namespace asbal::dem

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "dem/law/binder_element.hpp"
+#include "dem/law/prony_element.hpp"
 
 // Clones of a vector loop for the widest units the processor has (files built with
 // -ffp-contract=off, src/CMakeLists.txt, so that every clone rounds alike).
@@ -22,7 +23,7 @@ namespace asbal::dem {
 
 inline constexpr int kLanes = 64;  // pairs per run
 
-enum class LaneBinder { None, Exact, Asbal1995 };
+enum class LaneBinder { None, Exact, Asbal1995, Prony };
 
 
 struct ElasticLaneInput {
@@ -38,6 +39,10 @@ struct ElasticLaneInput {
   bool damp;
   bool tension;                                  // PairConstants::binder_tension
   law::BinderStep normal, shear;
+  // LaneBinder::Prony: the history columns (prony_width per pair, from pair 0) and the steps
+  double* prony;
+  int prony_width;
+  const law::PronyStep *prony_n, *prony_s;
 };
 
 struct ElasticLaneOutput {
@@ -60,6 +65,10 @@ struct ElasticLaneOutput {
   // between the law's two passes (geometry and relative velocity; then the forces); n is also the
   // normal of the stress arm (Ra + Rb) n:
   alignas(64) double n[3][kLanes], dist[kLanes], vn[kLanes], vt[3][kLanes];
+  // LaneBinder::Prony, between the branches' passes and the law's: the binder forces (fn, fs) of
+  // the advanced branches, and what the law did to them (0 nothing, 1 slip scaled by pratio, 2 slip
+  // dropped the shear, 3 cleared)
+  alignas(64) double pg[4][kLanes], pmode[kLanes], pratio[kLanes];
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
 };
@@ -80,5 +89,6 @@ void gather_lanes(const LaneParticles& p, const int* a, const int* b, const std:
 void elastic_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
 void exact_binder_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
 void asbal1995_binder_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
+void prony_binder_lanes(const ElasticLaneInput& in, double overlap_limit, int k0, int n, ElasticLaneOutput& out);
 
 }  // namespace asbal::dem

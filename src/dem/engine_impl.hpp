@@ -37,6 +37,7 @@ struct Engine::Impl {
   std::shared_ptr<const ContactLaw> law;
   int threads = 1;
   bool general_motion = false;  // EngineTesting::set_general_motion
+  bool vector_law = true;       // EngineTesting::set_vector_law
   const std::atomic<int>* stop = nullptr;  // set_stop_flag
   Vec3 cell_ref = Vec3::Ones();  // the cell at START or the last restore (kMaxCellChange)
   double diameter_max = 0;       // of the particles, at the start of cycle()

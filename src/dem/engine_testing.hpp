@@ -9,6 +9,9 @@ struct EngineTesting {
   // The motion step through its general loop (the one fixed particles and 2-D need) even when the
   // vector one applies; the results are the same (a test compares them).
   static void set_general_motion(Engine& e, bool on);
+  // The contact law through the scalar pair loop even where the vector lanes apply (the results are
+  // the same: a test compares them).
+  static void set_vector_law(Engine& e, bool on);
 };
 
 }  // namespace asbal::dem

@@ -21,7 +21,8 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
   PairStore& st = store;
   Particles& p = s.p;
   const PairConstants& pc = constants[lane_pair];
-  const bool binder = pc.binder_n.active() || pc.binder_s.active();
+  const bool prony = prony_columns(pc) > 0;  // (then no Burgers element: prepare())
+  const bool binder = pc.binder_n.active() || pc.binder_s.active() || prony;
   const bool exact = pc.integration == BinderIntegration::Exact;
   const CellGeom g = geom();
   const double* rate = s.applied_rate.data();
@@ -66,8 +67,15 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     in.bkz = w.ukz.data();
     in.normal = pc.prepared.step_n;  // (lane_pair is prepared for this dt)
     in.shear = pc.prepared.step_s;
+    in.prony = st.law_history.data();
+    in.prony_width = st.history_width;
+    in.prony_n = &pc.prepared.prony_n;
+    in.prony_s = &pc.prepared.prony_s;
   }
-  const auto kernel = !binder ? elastic_lanes : exact ? exact_binder_lanes : asbal1995_binder_lanes;
+  const auto kernel = !binder ? elastic_lanes
+                      : prony ? prony_binder_lanes
+                      : exact ? exact_binder_lanes
+                              : asbal1995_binder_lanes;
   const bool keep_damping = in.damp && record;
 
   const LaneParticles particles{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), p.radius.data(),
@@ -87,7 +95,9 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     const double vn = kin.vn;
     const Vec3& vt = kin.vt;
     ContactState cs = st.state(k);
-    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs) : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
+    double* branches = prony ? st.law_history.data() + static_cast<long>(k) * st.history_width : nullptr;
+    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs, branches, true)
+                               : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
     if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
     h.set_geometry(k, n, geo.distance);

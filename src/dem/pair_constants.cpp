@@ -64,14 +64,16 @@ void Engine::Impl::prepare() {
                           c.prony_s.active();
           if (!(surf_used[sa - 1] && surf_used[sb - 1] && size_used[za - 1] && size_used[zb - 1])) continue;
           prony_width = std::max(prony_width, prony_columns(c));
-          // the vector lanes: one set of constants for every pair type present, without Hertz or Prony
+          // the vector lanes: one set of constants for every pair type present, without Hertz, and a
+          // Prony binder without a Burgers element beside it
           const LawConstants& e = lane_pair >= 0 ? constants[lane_pair] : c;
-          lanes = lanes && !c.hertz.enabled && prony_columns(c) == 0 && static_cast<const LawConstants&>(c) == e;
+          const bool mixed = prony_columns(c) > 0 && (c.binder_n.active() || c.binder_s.active());
+          lanes = lanes && !c.hertz.enabled && !mixed && static_cast<const LawConstants&>(c) == e;
           if (lane_pair < 0) lane_pair = pair_index(sa, sb, za, zb);
           if (step > 0) dem::prepare(c, step);
         }
     }
-  if (!lanes || step <= 0) lane_pair = -1;
+  if (!lanes || step <= 0 || !vector_law) lane_pair = -1;
 }
 
 }  // namespace asbal::dem

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <complex>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <numeric>
@@ -19,6 +20,7 @@
 #include "dem/bench.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/engine.hpp"
+#include "dem/engine_testing.hpp"
 #include "test_contact_util.hpp"
 #include "test_engine_support.hpp"
 
@@ -261,6 +263,32 @@ TEST(ContactProny, BranchesContinueBitwiseThroughSaveAndRestart) {
     EXPECT_NE(std::string(x.what()).find("format 03"), std::string::npos) << x.what();
   }
 }
+
+// The vector lanes (one pair type: the bench's) against the scalar pair loop, both the built-in law:
+// every particle and contact history, Prony branches included, bitwise; with binder tension and
+// with cohesion (the slip scales the shear branches), and with stiffness damping.
+void lanes_match(const std::function<void(Engine&)>& with) {
+  const long cycles = testing::kSanitized ? 40 : 300;
+  Engine fast = sheared(), slow = sheared();
+  with(fast);
+  with(slow);
+  EngineTesting::set_vector_law(slow, false);
+  fast.cycle(cycles);
+  slow.cycle(cycles);
+  ASSERT_GT(fast.measure().n_sliding, 0);
+  ASSERT_GT(fast.measure().n_type2, 0);
+  EXPECT_TRUE(fast.serialize() == slow.serialize());
+}
+TEST(ContactProny, LanesMatchTheScalarLoopBitwise) {
+  lanes_match([](Engine& e) { e.set_damping(0, 0, false, false); });
+}
+TEST(ContactProny, LanesMatchTheScalarLoopWithTensionAndCohesion) {
+  lanes_match([](Engine& e) {
+    e.set_binder_tension(true);
+    e.set_cohesion(1, 1, 2e3, 1e3, 4e-4);  // Pa, Pa, m
+  });
+}
+TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([](Engine&) {}); }
 
 TEST(ContactProny, BitwiseForOneAndTwoThreads) {
   const long cycles = testing::kSanitized ? 40 : 1000;
