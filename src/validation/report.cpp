@@ -318,8 +318,9 @@ ReportFiles write_report(const Validation& v, double total_seconds) {
          "(which the data reproduce: Eii above), so it is not used. At 15–35 °C the fit agrees with the printed "
          "row to its two digits.\n");
     body("Radii: thermal expansion with one coefficient, the stated 14.4e-6 /°C of quartzite, about 25 °C "
-         "(r = r25 (1 + α (T − 25)); `EXPANSION 14.4E-6 25`, then `TEMPERATURE T RADII` before the packing). Table 4.3's radii match no single coefficient (5 and 15 °C imply about "
-         "1.4e-6 /°C, 35 °C about 5e-6 /°C); the effect on the results is far below the seed-to-seed spread.\n");
+         "(r = r25 (1 + α (T − 25)); `EXPANSION 14.4E-6 25`, then `TEMPERATURE T RADII` before the packing). "
+         "Table 4.3's radii match no single coefficient (5 and 15 °C imply about 1.4e-6 /°C, 35 °C about "
+         "5e-6 /°C); the effect on the results is far below the seed-to-seed spread.\n");
     body("| T (°C) | cohesion (Pa) | size 1 radius (mm) | size 2 radius (mm) | Table 4.3 radii (mm) |");
     body("|---|---|---|---|---|");
     const char* t43[] = {"9.99971 / 14.99971", "9.99986 / 14.99986", "10.00000 / 15.00000", "10.00050 / 15.00050"};
