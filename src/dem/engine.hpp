@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "dem/contact_law.hpp"
+#include "dem/linearisation.hpp"
 #include "dem/state.hpp"
 #include "dem/vec3.hpp"
 
@@ -188,6 +189,11 @@ class Engine {
   // all (no servo), returns Δσ/Δε of the component (E1M2: (Δσ11−Δσ22)/(Δε11−Δε22); E12: Δσ12/Δε12),
   // state restored. E23 and E31 throw (ed23, ed31 are not used, as in ASBAL).
   double probe(ProbeComponent c, double strain_increment = 1e-4, long cycles = 500);
+  // The specimen linearised about its current state at angular frequency ω ≥ 0 (dem/linearisation.hpp):
+  // the contacts with stiffness, from the law (law->complex_stiffness; the built-in law's split into
+  // aggregate and binder models). Prepares the pair constants as cycle() does; the state is unchanged.
+  // Throws std::invalid_argument for ω < 0 or a law that does not give its complex stiffness.
+  Linearisation linearise(double omega);
 
   // --- reading ---------------------------------------------------------------------------------
   Measurement measure() const;

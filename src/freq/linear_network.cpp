@@ -1,5 +1,7 @@
 #include "freq/linear_network.hpp"
 
+#include "freq/dofs.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -37,89 +39,19 @@ Eigen::Matrix3d unit_strain(int k) {
   return e;
 }
 
-// Components of the contact graph; a component spans the cell when some loop of branch vectors closes
-// on a lattice vector other than zero (found as a particle reached at two different unwrapped places).
-struct Components {
-  std::vector<int> of;        // component of each particle, −1: rattler
-  std::vector<bool> spans;
-  std::vector<int> size;
-};
-
-Components components(const Network& net) {
-  std::vector<std::vector<std::pair<int, dem::Vec3>>> adj(static_cast<std::size_t>(net.particles));
-  for (const auto& c : net.contacts)
-    if (carries(c)) {
-      adj[static_cast<std::size_t>(c.a)].push_back({c.b, c.branch});
-      adj[static_cast<std::size_t>(c.b)].push_back({c.a, -c.branch});
-    }
-  Components out;
-  out.of.assign(static_cast<std::size_t>(net.particles), -1);
-  std::vector<dem::Vec3> pos(static_cast<std::size_t>(net.particles), dem::Vec3::Zero());
-  double tol = 0;
-  for (const auto& c : net.contacts) tol = std::max(tol, c.branch.norm());
-  tol *= 1e-6;
-  for (int s = 0; s < net.particles; ++s) {
-    if (out.of[static_cast<std::size_t>(s)] >= 0 || adj[static_cast<std::size_t>(s)].empty()) continue;
-    const int id = static_cast<int>(out.spans.size());
-    out.spans.push_back(false), out.size.push_back(0);
-    std::vector<int> stack{s};
-    out.of[static_cast<std::size_t>(s)] = id;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      ++out.size.back();
-      for (const auto& [j, d] : adj[static_cast<std::size_t>(i)]) {
-        const dem::Vec3 p = pos[static_cast<std::size_t>(i)] + d;
-        if (out.of[static_cast<std::size_t>(j)] < 0) {
-          out.of[static_cast<std::size_t>(j)] = id, pos[static_cast<std::size_t>(j)] = p;
-          stack.push_back(j);
-        } else if ((pos[static_cast<std::size_t>(j)] - p).norm() > tol) {
-          out.spans.back() = true;
-        }
-      }
-    }
-  }
-  return out;
-}
 }  // namespace
 
 Response linear_response(const Network& net) {
   if (!(net.volume > 0)) throw std::runtime_error("linear response: the cell volume must be positive");
-  const Components comp = components(net);
+  std::vector<Edge> edges;
+  for (const auto& c : net.contacts)
+    if (carries(c)) edges.push_back({c.a, c.b, c.branch});
+  const Dofs dofs = number_dofs(net.particles, edges, net.contacts.size());
   Response r;
-  bool any_span = false;
-  for (std::size_t k = 0; k < comp.spans.size(); ++k) any_span = any_span || comp.spans[k];
-  if (comp.spans.empty())
-    throw std::runtime_error(fmt::format("linear response: none of the {} contacts carries stiffness (the specimen has "
-                                         "lost its contacts)", net.contacts.size()));
-  if (!any_span) {
-    int largest = 0;
-    for (int s : comp.size) largest = std::max(largest, s);
-    throw std::runtime_error(fmt::format(
-        "linear response: the contact network does not span the cell ({} clusters, the largest of {} of {} particles): "
-        "it has no stiffness against a macroscopic strain", comp.spans.size(), largest, net.particles));
-  }
-  // Unknowns: 6 per sphere of a spanning cluster, less one sphere's translation per cluster (the rigid
-  // translation of the periodic network); spheres of other clusters are held still.
-  std::vector<int> first(static_cast<std::size_t>(net.particles), -1);
-  std::vector<bool> pinned_done(comp.spans.size(), false);
-  int n = 0;
-  std::vector<int> trans(static_cast<std::size_t>(net.particles), -1);
-  for (int i = 0; i < net.particles; ++i) {
-    const int c = comp.of[static_cast<std::size_t>(i)];
-    if (c < 0) {
-      ++r.rattlers;
-      continue;
-    }
-    if (!comp.spans[static_cast<std::size_t>(c)]) {
-      ++r.held;
-      continue;
-    }
-    if (pinned_done[static_cast<std::size_t>(c)]) trans[static_cast<std::size_t>(i)] = n, n += 3;
-    pinned_done[static_cast<std::size_t>(c)] = true;
-    first[static_cast<std::size_t>(i)] = n;  // rotations
-    n += 3;
-  }
+  r.rattlers = dofs.rattlers, r.held = dofs.held;
+  const int n = dofs.n;
+  const std::vector<int>& first = dofs.rot;
+  const std::vector<int>& trans = dofs.trans;
   r.dofs = n;
   // Assembly: each contact's 12 columns (u_a, θ_a, u_b, θ_b), a column −1 where the unknown is held.
   std::vector<Eigen::Triplet<cplx>> trip;
