@@ -42,6 +42,13 @@ find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# SuiteSparse's CHOLMOD (Debian ships no CMake package for it): the frequency-domain solver's real
+# Cholesky factorisations; its supernodal kernels run in the BLAS (OpenBLAS, libopenblas-dev).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(asbal_cholmod INTERFACE)
+target_include_directories(asbal_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(asbal_cholmod INTERFACE ${CHOLMOD_LIBRARY})
 find_package(GTest REQUIRED)
 
 enable_testing()

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev libfmt-dev libeigen3-dev nlohmann-json3-dev libnlopt-cxx-dev libnlopt-dev
-  libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang libclang-rt-14-dev
+  libsuitesparse-dev libopenblas-dev libcairo2-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev clang libclang-rt-14-dev
   python3-vtk9
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pandas python3-distributed
   python3-matplotlib python3-pytest jupyter-nbconvert python3-ipykernel python3-nbformat python3-nbclient

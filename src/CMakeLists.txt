@@ -28,7 +28,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/elastic_lanes.cpp ${
 asbal_component(deck asbal_dem asbal_plot nlohmann_json::nlohmann_json)
 asbal_component(validation asbal_deck asbal_rheology asbal_plot)
 asbal_component(lab asbal_dem nlohmann_json::nlohmann_json)
-asbal_component(freq asbal_dem)
+asbal_component(freq asbal_dem asbal_cholmod)
 
 add_library(asbal STATIC)
 target_link_libraries(asbal PUBLIC asbal_rheology asbal_plot asbal_dem asbal_deck asbal_validation asbal_lab asbal_freq)

@@ -1,7 +1,9 @@
 #include "freq/linear_network.hpp"
 
+#include "freq/contact_block.hpp"
 #include "freq/dofs.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,30 +17,14 @@ namespace asbal::freq {
 
 namespace {
 constexpr double kRegularisation = 1e-10;
-using Mat3 = Eigen::Matrix<cplx, 3, 3>;
-using Vec3c = Eigen::Matrix<cplx, 3, 1>;
-
-Eigen::Matrix3d cross(const dem::Vec3& n) {
-  Eigen::Matrix3d m;
-  m << 0, -n.z(), n.y(), n.z(), 0, -n.x(), -n.y(), n.x(), 0;
-  return m;
-}
-
-Mat3 contact_matrix(const LinearContact& c) {
-  const Eigen::Matrix3d nn = c.n * c.n.transpose();
-  return c.kn * nn.cast<cplx>() + c.kt * (Eigen::Matrix3d::Identity() - nn).cast<cplx>();
-}
 
 bool carries(const LinearContact& c) { return c.kn != cplx(0) || c.kt != cplx(0); }
 
-Eigen::Matrix3d unit_strain(int k) {
-  Eigen::Matrix3d e = Eigen::Matrix3d::Zero();
-  static constexpr int I[6] = {0, 1, 2, 1, 0, 0}, J[6] = {0, 1, 2, 2, 2, 1};
-  if (k < 3) e(k, k) = 1;
-  else e(I[k], J[k]) = e(J[k], I[k]) = 0.5;  // engineering shear γ = 1
-  return e;
+// The contact's unknowns' first indices (u_a, θ_a, u_b, θ_b), −1 where held.
+std::array<int, 4> columns(const Dofs& d, const LinearContact& c) {
+  const auto a = static_cast<std::size_t>(c.a), b = static_cast<std::size_t>(c.b);
+  return {d.trans[a], d.rot[a], d.trans[b], d.rot[b]};
 }
-
 }  // namespace
 
 Response linear_response(const Network& net) {
@@ -49,34 +35,21 @@ Response linear_response(const Network& net) {
   const Dofs dofs = number_dofs(net.particles, edges, net.contacts.size());
   Response r;
   r.rattlers = dofs.rattlers, r.held = dofs.held;
-  const int n = dofs.n;
-  const std::vector<int>& first = dofs.rot;
-  const std::vector<int>& trans = dofs.trans;
-  r.dofs = n;
-  // Assembly: each contact's 12 columns (u_a, θ_a, u_b, θ_b), a column −1 where the unknown is held.
+  const int n = r.dofs = dofs.n;
   std::vector<Eigen::Triplet<cplx>> trip;
   Eigen::Matrix<cplx, Eigen::Dynamic, 6> F = Eigen::Matrix<cplx, Eigen::Dynamic, 6>::Zero(n, 6);
-  std::vector<Eigen::Matrix3d> E(6);
-  for (int k = 0; k < 6; ++k) E[static_cast<std::size_t>(k)] = unit_strain(k);
   for (const auto& c : net.contacts) {
-    if (!carries(c) || (first[static_cast<std::size_t>(c.a)] < 0 && first[static_cast<std::size_t>(c.b)] < 0)) continue;
-    const Mat3 k = contact_matrix(c);
-    Eigen::Matrix<double, 3, 12> B;
-    B << -Eigen::Matrix3d::Identity(), c.Ra * cross(c.n), Eigen::Matrix3d::Identity(), c.Rb * cross(c.n);
-    const int cols[4] = {trans[static_cast<std::size_t>(c.a)], first[static_cast<std::size_t>(c.a)],
-                         trans[static_cast<std::size_t>(c.b)], first[static_cast<std::size_t>(c.b)]};
-    const Eigen::Matrix<cplx, 12, 12> Kc = B.transpose().cast<cplx>() * k * B.cast<cplx>();
+    if (!carries(c)) continue;
+    const auto cols = columns(dofs, c);
+    const auto blk = contact_block<cplx>(c.n, c.branch, c.Ra, c.Rb, c.kn, c.kt, c.kg);
     for (int p = 0; p < 4; ++p) {
       if (cols[p] < 0) continue;
       for (int q = 0; q < 4; ++q) {
         if (cols[q] < 0) continue;
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) trip.emplace_back(cols[p] + i, cols[q] + j, Kc(3 * p + i, 3 * q + j));
+          for (int j = 0; j < 3; ++j) trip.emplace_back(cols[p] + i, cols[q] + j, blk.K(3 * p + i, 3 * q + j));
       }
-      for (int s = 0; s < 6; ++s) {
-        const Vec3c load = k * (E[static_cast<std::size_t>(s)] * c.branch).cast<cplx>();
-        F.block<3, 1>(cols[p], s) -= (B.transpose().cast<cplx>() * load).segment<3>(3 * p);
-      }
+      F.middleRows<3>(cols[p]) += blk.F.template middleRows<3>(3 * p);
     }
   }
   Eigen::SparseMatrix<cplx> K(n, n);
@@ -100,19 +73,12 @@ Response linear_response(const Network& net) {
   }
   for (const auto& c : net.contacts) {
     if (!carries(c)) continue;
-    const Mat3 k = contact_matrix(c);
-    auto part = [&](int idx, int s) { return idx < 0 ? Vec3c::Zero().eval() : Q.block<3, 1>(idx, s).eval(); };
-    for (int s = 0; s < 6; ++s) {
-      const Vec3c u_a = part(trans[static_cast<std::size_t>(c.a)], s), t_a = part(first[static_cast<std::size_t>(c.a)], s);
-      const Vec3c u_b = part(trans[static_cast<std::size_t>(c.b)], s), t_b = part(first[static_cast<std::size_t>(c.b)], s);
-      const Eigen::Matrix3cd nx = cross(c.n).cast<cplx>();
-      const Vec3c delta = u_b - u_a + (E[static_cast<std::size_t>(s)] * c.branch).cast<cplx>() + c.Rb * nx * t_b + c.Ra * nx * t_a;
-      const Vec3c f = k * delta;
-      const Eigen::Matrix3cd sig = f * ((c.Ra + c.Rb) * c.n).transpose().cast<cplx>() / net.volume;
-      const Eigen::Matrix3cd sym = 0.5 * (sig + sig.transpose());
-      r.C(0, s) += sym(0, 0), r.C(1, s) += sym(1, 1), r.C(2, s) += sym(2, 2);
-      r.C(3, s) += sym(1, 2), r.C(4, s) += sym(0, 2), r.C(5, s) += sym(0, 1);
-    }
+    const auto cols = columns(dofs, c);
+    const auto blk = contact_block<cplx>(c.n, c.branch, c.Ra, c.Rb, c.kn, c.kt, c.kg);
+    Eigen::Matrix<cplx, 6, 6> sig = blk.C;
+    for (int p = 0; p < 4; ++p)
+      if (cols[p] >= 0) sig += blk.S.template middleCols<3>(3 * p) * Q.middleRows<3>(cols[p]);
+    r.C += sig / net.volume;
   }
   return r;
 }

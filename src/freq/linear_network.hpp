@@ -5,7 +5,8 @@
 // with, per contact c between a and b, the relative displacement of the contact points
 //   Δ = u_b − u_a + ε̂ d + Rb n × θ_b + Ra n × θ_a   (d the branch vector, n the normal a → b),
 // k*_c = kn* n nᵀ + kt* (I − n nᵀ) its complex stiffness, and the stress amplitude
-//   σ̂ = (1/V) Σ_c (k*_c Δ) ⊗ (Ra + Rb) n   (the engine's branch formula, tension positive).
+//   σ̂ = (1/V) Σ_c (k*_c Δ) ⊗ (Ra + Rb) n   (the engine's branch formula, tension positive),
+// and an optional initial-stress term per contact (freq/contact_block.hpp).
 // Spheres without a force-carrying contact (rattlers) are left out; a cluster that does not span the
 // cell is held still (it carries no stress); a network that does not span the cell is an error.
 // Mechanisms of the spanning network (a rotation no contact resists, a sphere held by one contact) get
@@ -30,6 +31,7 @@ struct LinearContact {
   dem::Vec3 branch = dem::Vec3::Zero();   // centre of b's image − centre of a
   double Ra = 0, Rb = 0;
   cplx kn = 0, kt = 0;                    // complex normal and tangential stiffness at ω
+  double kg = 0;                          // initial-stress term −fn/|branch| (freq/contact_block.hpp)
 };
 
 struct Network {
