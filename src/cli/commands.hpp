@@ -13,7 +13,8 @@ void add_post_command(CLI::App& app);                    // post NAME.csv
 void add_bench_command(CLI::App& app);                   // bench
 void add_validate_command(CLI::App& app);                // validate
 void add_specimen_command(CLI::App& app);                // specimen GRADATION
-void add_lab_command(CLI::App& app);                     // lab dynamic-modulus | ...
+void add_lab_command(CLI::App& app);                     // lab dynamic-modulus | master-curve
+void add_lab_master_curve_command(CLI::App* lab);        // lab master-curve SPEC.sav
 void add_sweep_command(CLI::App& app);                   // sweep SPEC (the Python module's runner)
 
 }  // namespace asbal::cli

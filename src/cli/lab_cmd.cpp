@@ -110,6 +110,7 @@ void add_lab_command(CLI::App& app) {
   dm->add_option("--out", a->out, "output directory")->capture_default_str();
   dm->add_option("--name", a->name, "file name stem")->capture_default_str();
   dm->callback([a] { run_dm(*a); });
+  add_lab_master_curve_command(lab);
 }
 
 }  // namespace asbal::cli

@@ -1,0 +1,256 @@
+#include "freq/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseLU>
+#include <fmt/core.h>
+
+namespace asbal::freq {
+
+namespace {
+using Mat = Eigen::MatrixXd;
+using CMat = Eigen::MatrixXcd;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The real shifted matrices A(s) = K_agg + s Σ B_m, one factorisation held at a time.
+class ShiftedSolver {
+ public:
+  ShiftedSolver(const System& sys, int models) : sys_(sys), models_(models) {
+    bsum_ = Eigen::SparseMatrix<double>(sys.dofs.n, sys.dofs.n);
+    for (int m = 0; m < models; ++m) bsum_ += sys.terms[static_cast<std::size_t>(1 + m)].K;
+    chol_.cholmod().print = 0;  // its failures are reported here, with what they mean
+  }
+  double shift() const { return shift_; }
+  // An indefinite shifted matrix (the initial-stress term of a pre-stressed network outweighing the
+  // contacts at a small binder modulus) is factored without that term from then on: the basis is then
+  // built from a nearby definite problem and the residual checks and enrichment do the rest.
+  void factor(double s, SweepResult& r) {
+    const auto t0 = Clock::now();
+    Eigen::SparseMatrix<double> A = sys_.terms[0].K + s * bsum_;
+    if (without_geometric_) A -= sys_.geometric;
+    if (!analysed_) chol_.analyzePattern(A), analysed_ = true;
+    chol_.factorize(A);
+    if (chol_.info() != Eigen::Success && !without_geometric_ && sys_.geometric.nonZeros() > 0) {
+      without_geometric_ = true;
+      r.definite_without_initial_stress = true;
+      A -= sys_.geometric;
+      chol_.factorize(A);
+    }
+    if (chol_.info() != Eigen::Success)
+      throw std::runtime_error(fmt::format(
+          "frequency sweep: the stiffness K_agg + {:.3g} B of {} unknowns is not positive definite (a pre-stressed "
+          "network whose initial-stress term outweighs its contacts, or a mechanism the regularisation cannot hold)",
+          s, sys_.dofs.n));
+    shift_ = s;
+    ++r.factorisations;
+    r.seconds_factor += since(t0);
+  }
+  Mat solve(const Mat& rhs) const { return chol_.solve(rhs); }
+  // u(s) and du/ds for the six unit strains at the factored shift.
+  // (exact at the shift only while the initial-stress term is in the factored matrix)
+  Mat pair() const {
+    Mat f = sys_.terms[0].F, f1 = Mat::Zero(sys_.dofs.n, 6);
+    for (int m = 0; m < models_; ++m) f1 += sys_.terms[static_cast<std::size_t>(1 + m)].F;
+    const Mat u = solve(f + shift_ * f1);
+    Mat out(sys_.dofs.n, 12);
+    out << u, solve(f1 - bsum_ * u);
+    return out;
+  }
+
+ private:
+  const System& sys_;
+  int models_;
+  Eigen::SparseMatrix<double> bsum_;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> chol_;
+  bool analysed_ = false, without_geometric_ = false;
+  double shift_ = -1;
+};
+
+// Appends the part of W's columns not yet in V's span (twice-classical Gram–Schmidt, then within W).
+void extend(Mat& V, Mat W) {
+  for (int j = 0; j < W.cols(); ++j) {
+    const double nrm = W.col(j).norm();
+    if (nrm > 0) W.col(j) /= nrm;
+  }
+  for (int pass = 0; pass < 2 && V.cols() > 0; ++pass) W -= V * (V.transpose() * W);
+  std::vector<int> keep;
+  for (int j = 0; j < W.cols(); ++j) {
+    for (int pass = 0; pass < 2; ++pass)
+      for (int k : keep) W.col(j) -= W.col(k).dot(W.col(j)) * W.col(k);
+    const double nrm = W.col(j).norm();
+    if (nrm < 1e-10) continue;
+    W.col(j) /= nrm;
+    keep.push_back(j);
+  }
+  const auto r0 = V.cols();
+  V.conservativeResize(W.rows(), r0 + static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) V.col(r0 + static_cast<Eigen::Index>(k)) = W.col(keep[k]);
+}
+
+struct Reduced {
+  std::vector<Mat> K, F, S;  // Vᵀ K_t V, Vᵀ F_t, S_t V
+};
+Reduced project(const System& sys, const Mat& V) {
+  Reduced r;
+  for (const auto& t : sys.terms) {
+    r.K.push_back(V.transpose() * (t.K * V));
+    r.F.push_back(V.transpose() * t.F);
+    r.S.push_back(t.S * V);
+  }
+  return r;
+}
+
+std::vector<cplx> coefficients(const System& sys, const SweepPoint& p) {
+  std::vector<cplx> c{1.0};
+  c.insert(c.end(), p.z.begin(), p.z.end());
+  if (sys.has_mass) c.push_back(-p.omega * p.omega);
+  return c;
+}
+
+// The stress of the unknowns U at coefficients c, and the relative residual of U (largest column).
+struct Evaluated {
+  Voigt C;
+  double residual = 0;
+  CMat R;  // residual
+};
+Evaluated evaluate(const System& sys, const std::vector<cplx>& c, const CMat& U, double volume) {
+  const int n = sys.dofs.n;
+  const Mat Ur = U.real(), Ui = U.imag();
+  CMat R = CMat::Zero(n, 6), F = CMat::Zero(n, 6);
+  Evaluated e;
+  e.C.setZero();
+  for (std::size_t t = 0; t < sys.terms.size(); ++t) {
+    const Term& term = sys.terms[t];
+    const Mat KUr = term.K * Ur, KUi = term.K * Ui;
+    R += c[t] * (KUr.cast<cplx>() + cplx(0, 1) * KUi.cast<cplx>());
+    F += c[t] * term.F.cast<cplx>();
+    e.C += c[t] * (term.C.cast<cplx>() + term.S.cast<cplx>() * U);
+  }
+  R -= F;
+  e.C /= volume;
+  double fmax = 0;
+  for (int s = 0; s < 6; ++s) fmax = std::max(fmax, F.col(s).norm());
+  for (int s = 0; s < 6; ++s)
+    e.residual = std::max(e.residual, R.col(s).norm() / std::max(F.col(s).norm(), 1e-14 * fmax + 1e-300));
+  e.R = std::move(R);
+  return e;
+}
+
+CMat reduced_solution(const Reduced& red, const std::vector<cplx>& c) {
+  const auto r = red.K[0].rows();
+  CMat A = CMat::Zero(r, r), f = CMat::Zero(r, 6);
+  for (std::size_t t = 0; t < c.size(); ++t) A += c[t] * red.K[t].cast<cplx>(), f += c[t] * red.F[t].cast<cplx>();
+  return A.partialPivLu().solve(f);
+}
+
+CMat direct_solution(const System& sys, const std::vector<cplx>& c) {
+  Eigen::SparseMatrix<cplx> K(sys.dofs.n, sys.dofs.n);
+  CMat F = CMat::Zero(sys.dofs.n, 6);
+  for (std::size_t t = 0; t < c.size(); ++t) {
+    K += c[t] * sys.terms[t].K.cast<cplx>();
+    F += c[t] * sys.terms[t].F.cast<cplx>();
+  }
+  Eigen::SparseLU<Eigen::SparseMatrix<cplx>> lu;
+  lu.compute(K);
+  if (lu.info() != Eigen::Success)
+    throw std::runtime_error(fmt::format("frequency sweep: the complex stiffness of {} unknowns is singular: {}",
+                                         sys.dofs.n, lu.lastErrorMessage()));
+  return lu.solve(F);
+}
+}  // namespace
+
+SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points, const SweepOptions& opt) {
+  const auto t0 = Clock::now();
+  for (const auto& p : points)
+    if (static_cast<int>(p.z.size()) != net.models)
+      throw std::invalid_argument(fmt::format("frequency sweep: a point gives {} binder moduli, the network has {} models",
+                                              p.z.size(), net.models));
+  SweepResult out;
+  const System sys = assemble(net, opt.inertia);
+  out.rattlers = sys.dofs.rattlers, out.held = sys.dofs.held, out.dofs = sys.dofs.n;
+  out.seconds_assembly = since(t0);
+  const std::size_t np = points.size();
+  out.C.assign(np, Voigt::Zero());
+  out.residual.assign(np, 0.0);
+  out.direct.assign(np, false);
+  if (np == 0) return out;
+  std::vector<double> size(np);  // |z| a point needs: the mean over the models
+  for (std::size_t i = 0; i < np; ++i) {
+    double s = 0;
+    for (const auto& z : points[i].z) s += std::abs(z);
+    size[i] = net.models ? s / net.models : 0.0;
+  }
+  const double lo = *std::min_element(size.begin(), size.end()), hi = *std::max_element(size.begin(), size.end());
+  if (net.models > 0 && !(lo > 0))
+    throw std::invalid_argument("frequency sweep: a point's binder modulus is zero (a frequency of zero?)");
+  std::vector<double> shifts;
+  if (net.models == 0 || hi <= lo * 1.0000001) {
+    shifts.push_back(net.models ? lo : 0.0);
+  } else {
+    const int k = std::max(2, static_cast<int>(std::ceil(std::log10(hi / lo) * opt.shifts_per_decade)) + 1);
+    for (int j = 0; j < k; ++j) shifts.push_back(lo * std::pow(hi / lo, static_cast<double>(j) / (k - 1)));
+  }
+  ShiftedSolver solver(sys, net.models);
+  Mat V(sys.dofs.n, 0);
+  for (double s : shifts) {
+    solver.factor(s, out);
+    extend(V, solver.pair());
+  }
+  std::vector<Evaluated> ev(np);
+  std::vector<CMat> Y(np);
+  auto evaluate_all = [&] {
+    const Reduced red = project(sys, V);
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto c = coefficients(sys, points[i]);
+      Y[i] = reduced_solution(red, c);
+      ev[i] = evaluate(sys, c, V * Y[i], net.volume);
+    }
+  };
+  evaluate_all();
+  for (;;) {
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < np; ++i)
+      if (!(ev[i].residual <= ev[worst].residual)) worst = i;
+    if (ev[worst].residual <= opt.tolerance || out.enrichments >= opt.max_enrichments) break;
+    ++out.enrichments;
+    const double s = net.models ? size[worst] : 0.0;
+    const bool near = std::any_of(shifts.begin(), shifts.end(), [&](double x) { return std::abs(x - s) <= 0.1 * s; });
+    if (std::abs(solver.shift() - s) > 0.1 * s || (net.models == 0 && solver.shift() != 0)) solver.factor(s, out);
+    Mat W(sys.dofs.n, 12);
+    W << solver.solve(ev[worst].R.real()), solver.solve(ev[worst].R.imag());
+    if (!near) {
+      shifts.push_back(s);
+      Mat P = solver.pair();
+      Mat both(sys.dofs.n, 24);
+      both << W, P;
+      W = both;
+    }
+    const auto before = V.cols();
+    extend(V, W);
+    if (V.cols() == before) break;  // nothing new: the basis cannot do better
+    evaluate_all();
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    if (ev[i].residual > opt.tolerance || !std::isfinite(ev[i].residual)) {
+      const auto c = coefficients(sys, points[i]);
+      ev[i] = evaluate(sys, c, direct_solution(sys, c), net.volume);
+      out.direct[i] = true;
+      ++out.direct_solves;
+    }
+    if (!std::isfinite(ev[i].residual) || !ev[i].C.allFinite())
+      throw std::runtime_error(fmt::format("frequency sweep: point {} has no finite solution (an ill-conditioned network of "
+                                           "{} unknowns)", i + 1, sys.dofs.n));
+    out.C[i] = ev[i].C;
+    out.residual[i] = ev[i].residual;
+  }
+  out.basis = static_cast<int>(V.cols());
+  out.seconds_total = since(t0);
+  return out;
+}
+
+}  // namespace asbal::freq

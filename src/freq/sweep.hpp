@@ -1,0 +1,46 @@
+// The linear response at many frequencies (and temperatures) at once, by a reduced basis built from
+// real factorisations (docs/frequency-domain.md §3). With K(z) = K_agg + Σ_m z_m B_m (− ω² M):
+//   1. real shifts s_j > 0, log-spaced over the |z| the points need; each A_j = K_agg + s_j Σ B_m is
+//      symmetric positive definite and factored by CHOLMOD (supernodal, in the BLAS);
+//   2. the six unit-strain solutions u(s_j) and their derivatives du/ds at each shift, orthonormalised
+//      into a real basis V;
+//   3. every point solved in the span of V (Galerkin: Vᵀ K(z) V y = Vᵀ f(z), dense, small), its
+//      residual ‖K(z) V y − f(z)‖/‖f(z)‖ checked;
+//   4. where it is above the tolerance, the basis enriched at that point (a shift at |z|, and the
+//      preconditioned residual A⁻¹ r), and as a last resort the point solved directly (complex LU).
+#pragma once
+
+#include <vector>
+
+#include "freq/split_network.hpp"
+
+namespace asbal::freq {
+
+struct SweepPoint {
+  double omega = 0;            // rad per time unit (the inertia term)
+  std::vector<cplx> z;         // E*_m at the point, one per binder model
+};
+
+struct SweepOptions {
+  double tolerance = 1e-6;     // relative residual each point must reach
+  double shifts_per_decade = 1.5;
+  int max_enrichments = 12;
+  bool inertia = false;        // − ω² M
+};
+
+struct SweepResult {
+  std::vector<Voigt> C;        // σ̂ = C ε̂ at each point
+  std::vector<double> residual;
+  std::vector<bool> direct;    // solved by the direct fallback
+  int rattlers = 0, held = 0, dofs = 0;
+  int basis = 0, factorisations = 0, enrichments = 0, direct_solves = 0;
+  bool definite_without_initial_stress = false;  // the shifts were factored without the initial-stress term
+  double seconds_assembly = 0, seconds_factor = 0, seconds_total = 0;
+};
+
+// Throws std::runtime_error naming what is wrong for a network that has lost its skeleton (see
+// number_dofs), a shifted matrix that is not positive definite (an unstable pre-stressed network) or
+// a point no solve resolves.
+SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points, const SweepOptions& opt = {});
+
+}  // namespace asbal::freq

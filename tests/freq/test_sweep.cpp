@@ -1,0 +1,153 @@
+// The reduced-basis sweep (freq/sweep.hpp) against the direct complex solve (freq::linear_response) on
+// a random network, and the whole chain engine → linearisation → split → sweep on a lattice whose
+// answer is known (E* = 2R K*(ω)/a² for binder bridges only); a network that lost its contacts refused.
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dem/engine.hpp"
+#include "freq/split_network.hpp"
+#include "freq/sweep.hpp"
+
+using namespace asbal;
+using freq::cplx;
+
+namespace {
+const rheology::Burgers kUnit{1.0, 0.1, 0.01, 1e-4};  // the binder model, Maxwell spring 1
+
+// A perturbed simple cubic lattice of k³ spheres, each joined to its 6 neighbours and to 3 face
+// diagonals; random aggregate springs on a third of the contacts (the rest binder only), a sixth
+// sliding.
+freq::SplitNetwork random_network(int k, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double a = 2.0;
+  freq::SplitNetwork net;
+  net.particles = k * k * k, net.volume = std::pow(k * a, 3), net.models = 1;
+  std::vector<dem::Vec3> x(static_cast<std::size_t>(net.particles));
+  for (auto& p : x) p = dem::Vec3(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5));
+  auto id = [k](int i, int j, int l) { return (((l + k) % k) * k + (j + k) % k) * k + (i + k) % k; };
+  const int dirs[6][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+  for (int l = 0; l < k; ++l)
+    for (int j = 0; j < k; ++j)
+      for (int i = 0; i < k; ++i)
+        for (const auto& d : dirs) {
+          freq::SplitContact c;
+          c.a = id(i, j, l), c.b = id(i + d[0], j + d[1], l + d[2]);
+          c.branch = a * dem::Vec3(d[0], d[1], d[2]) + x[static_cast<std::size_t>(c.b)] - x[static_cast<std::size_t>(c.a)];
+          c.n = c.branch.normalized();
+          c.Ra = c.Rb = 0.5 * c.branch.norm();
+          if (u(rng) < 1.0 / 3) c.kn0 = 1e3 * (0.5 + u(rng)), c.kt0 = 0.5 * c.kn0;
+          c.gn = 2e3 * (0.5 + u(rng)), c.mn = 0;
+          if (u(rng) > 1.0 / 6) c.gt = 0.4 * c.gn, c.mt = 0;
+          else c.kt0 = 0;  // sliding: no tangential stiffness
+          net.contacts.push_back(c);
+        }
+  return net;
+}
+
+// T 342-like points: six frequencies at five shifts a(T) of the binder (10^4 … 10^-4).
+std::vector<freq::SweepPoint> grid() {
+  std::vector<freq::SweepPoint> pts;
+  for (double log_a : {4.0, 2.0, 0.0, -2.0, -4.0})
+    for (double f : {25.0, 10.0, 5.0, 1.0, 0.5, 0.1}) {
+      const double w = 2 * std::numbers::pi * f;
+      pts.push_back({w, {kUnit.complex_modulus(w * std::pow(10.0, log_a))}});
+    }
+  return pts;
+}
+
+double relative(const freq::Voigt& A, const freq::Voigt& B) { return (A - B).cwiseAbs().maxCoeff() / B.cwiseAbs().maxCoeff(); }
+}  // namespace
+
+TEST(Sweep, MatchesTheDirectSolveOnARandomNetworkOverTheT342Grid) {
+  const auto net = random_network(5, 7);
+  const auto pts = grid();
+  const auto r = freq::sweep(net, pts);
+  ASSERT_EQ(r.C.size(), pts.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto d = freq::linear_response(freq::network_at(net, pts[i].z));
+    worst = std::max(worst, relative(r.C[i], d.C));
+    EXPECT_LT(r.residual[i], 1e-6) << i;
+  }
+  std::printf("sweep vs direct: largest relative difference of C %.2e; basis %d, %d factorisations, %d direct\n", worst,
+              r.basis, r.factorisations, r.direct_solves);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(r.dofs, 6 * 125 - 3);
+  EXPECT_LT(r.basis, 6 * static_cast<int>(pts.size()));  // the point of it: fewer vectors than solutions
+}
+
+TEST(Sweep, WithTheInertiaTermMatchesADirectSolveOfTheSameSystem) {
+  auto net = random_network(4, 3);
+  net.mass.assign(64, 1e-5), net.inertia.assign(64, 1e-6);
+  freq::SweepOptions o;
+  o.inertia = true;
+  const auto pts = grid();
+  const auto with = freq::sweep(net, pts, o);
+  const auto without = freq::sweep(net, pts);
+  // −ω²M lowers the stiffness: a sphere of mass m on springs k gives C − δ with δ ∝ ω² m
+  EXPECT_LT(std::abs(with.C[0](2, 2)), std::abs(without.C[0](2, 2)));
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_LT(with.residual[i], 1e-6) << i;
+}
+
+TEST(Sweep, ANetworkThatLostItsContactsSaysHowManyParticlesFloat) {
+  auto net = random_network(3, 1);
+  for (auto& c : net.contacts) c.kn0 = c.kt0 = c.gn = c.gt = 0;
+  try {
+    (void)freq::sweep(net, grid());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("all 27 particles float"));
+  }
+}
+
+namespace {
+constexpr double R = 1.0, gap = 0.05, a = 2 * R + gap;
+const rheology::Burgers kBinder{1e6, 2e4, 5e5, 1e5};
+
+// Binder bridges only (Type II), tension kept; a small compression so that every bridge carries.
+dem::Engine bridges(int k) {
+  dem::Engine e(k * a, k * a, k * a, 1, k * k * k, 1);
+  e.set_radius(1, R);
+  e.set_density(1, 1.0);
+  for (int z = 0; z < k; ++z)
+    for (int y = 0; y < k; ++y)
+      for (int x = 0; x < k; ++x) e.create({(x + 0.5) * a, (y + 0.5) * a, (z + 0.5) * a}, 1, 1);
+  e.set_normal(1, 1, 1e7, kBinder);
+  e.set_shear(1, 1, 5e6, kBinder);
+  e.set_friction(1, 1, 0.5, 10.0);
+  e.set_cohesion(1, 1, 0, 1e12, 0.1);
+  e.set_binder_tension(true);
+  e.set_grid(-1e-6, -1e-6, -1e-6, 0, 0, 0);
+  e.cycle(3);
+  return e;
+}
+}  // namespace
+
+TEST(Sweep, EngineLatticeThroughTheLinearisationGivesTheAnalyticModulus) {
+  auto e = bridges(3);
+  const auto lin = e.linearise(2 * std::numbers::pi);
+  ASSERT_TRUE(lin.split);
+  ASSERT_EQ(lin.binders.size(), 1u);
+  ASSERT_EQ(lin.contacts.size(), 81u);
+  EXPECT_DOUBLE_EQ(lin.contacts[0].gn, kBinder.E1);
+  EXPECT_EQ(lin.contacts[0].kn_agg, 0.0);
+  const auto net = freq::split_network(lin, false);
+  std::vector<freq::SweepPoint> pts;
+  for (double f : {0.5, 5.0, 25.0}) {
+    const double w = 2 * std::numbers::pi * f;
+    pts.push_back({w, {lin.binders[0].complex_modulus(w)}});
+  }
+  const auto r = freq::sweep(net, pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const cplx E = 2 * R * kBinder.complex_modulus(pts[i].omega) / (a * a);
+    const auto u = freq::uniaxial(r.C[i]);
+    EXPECT_LT(std::abs(u.E - E) / std::abs(E), 1e-6) << i;
+    EXPECT_NEAR(u.phase_deg(), std::arg(E) * 180 / std::numbers::pi, 1e-6 * std::abs(std::arg(E) * 180 / std::numbers::pi)) << i;
+  }
+}
