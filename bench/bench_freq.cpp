@@ -1,12 +1,21 @@
-// The frequency-domain linear response (freq::linear_response: assembly, one complex sparse LU, six
-// solves, the stress sums) of a simple cubic network of k³ spheres with spring + Burgers contacts,
-// coordination 6. Prints the unknowns.   bench_freq --benchmark_filter='/512$'   (the small one)
+// The frequency-domain linear response of a simple cubic network of k³ spheres with spring + Burgers
+// contacts, coordination 6: BM_LinearResponse — one frequency by the direct complex solve
+// (freq::linear_response: assembly, one complex sparse LU, six solves, the stress sums);
+// BM_SweepT342 — the 30 points of the T 342 grid by the reduced-basis sweep (freq::sweep).
+// BM_SweepSpecimen — the T 342 grid on a saved specimen, ASBAL_FREQ_SPECIMEN=NAME.sav (skipped without).
+// Prints the unknowns, basis, factorisations.   bench_freq --benchmark_filter='/512$'   (the small ones)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <numbers>
 
+#include <cstdlib>
+
+#include "deck/state_file.hpp"
+#include "freq/frequency_test.hpp"
 #include "freq/linear_network.hpp"
+#include "freq/split_network.hpp"
+#include "freq/sweep.hpp"
 #include "rheology/elements.hpp"
 
 namespace {
@@ -45,6 +54,57 @@ void BM_LinearResponse(benchmark::State& state) {
   state.counters["particles/s"] = benchmark::Counter(static_cast<double>(net.particles), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_LinearResponse)->Arg(512)->Arg(1728)->Unit(benchmark::kMillisecond);
+
+void report(benchmark::State& state, const freq::SweepResult& r) {
+  state.counters["unknowns"] = r.dofs;
+  state.counters["basis"] = r.basis;
+  state.counters["factorisations"] = r.factorisations;
+  state.counters["direct"] = r.direct_solves;
+  state.counters["factor_s"] = r.seconds_factor;
+}
+
+void BM_SweepT342(benchmark::State& state) {
+  const int k = static_cast<int>(std::lround(std::cbrt(static_cast<double>(state.range(0)))));
+  const rheology::Burgers unit{1.0, 0.1, 0.01, 1e-4};
+  freq::SplitNetwork net;
+  const auto lat = lattice(k);
+  net.particles = lat.particles, net.volume = lat.volume, net.models = 1;
+  for (const auto& c : lat.contacts)
+    net.contacts.push_back({c.a, c.b, c.n, c.branch, c.Ra, c.Rb, 1e7, 5e6, 0, 1e6, 5e5, 0, 0});
+  std::vector<freq::SweepPoint> pts;
+  for (double log_a : {4.0, 2.0, 0.0, -2.0, -4.0})
+    for (double f : {25.0, 10.0, 5.0, 1.0, 0.5, 0.1}) {
+      const double w = 2 * std::numbers::pi * f;
+      pts.push_back({w, {unit.complex_modulus(w * std::pow(10.0, log_a))}});
+    }
+  freq::SweepResult r;
+  for (auto _ : state) {
+    r = freq::sweep(net, pts);
+    benchmark::DoNotOptimize(r.C);
+  }
+  report(state, r);
+}
+BENCHMARK(BM_SweepT342)->Arg(512)->Arg(4096)->Unit(benchmark::kMillisecond);
+
+void BM_SweepSpecimen(benchmark::State& state) {
+  const char* path = std::getenv("ASBAL_FREQ_SPECIMEN");
+  if (!path) {
+    state.SkipWithError("set ASBAL_FREQ_SPECIMEN=NAME.sav");
+    return;
+  }
+  dem::Engine e(1, 1, 1, 1, 1, 1);
+  e.deserialize(deck::read_state_file(path).engine);
+  e.set_binder_tension(true);
+  freq::FrequencyTestResult r;
+  for (auto _ : state) {
+    r = freq::frequency_test(e, freq::FrequencyTest{});
+    benchmark::DoNotOptimize(r.points);
+  }
+  report(state, r.sweep);
+  state.counters["particles"] = e.particle_count();
+  state.counters["linearise_s"] = r.seconds_linearise;
+}
+BENCHMARK(BM_SweepSpecimen)->Unit(benchmark::kSecond)->Iterations(1);
 }  // namespace
 
 BENCHMARK_MAIN();

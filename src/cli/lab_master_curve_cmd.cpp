@@ -179,6 +179,8 @@ void add_lab_master_curve_command(CLI::App* lab) {
   mc->add_flag("--inertia", a->test.sweep.inertia, "add the inertia term -w^2 M (where the time-domain test stops being quasi-static)");
   mc->add_option("--tolerance", a->test.sweep.tolerance, "relative residual every point must reach")
       ->check(CLI::Range(1e-14, 1e-2))->capture_default_str();
+  mc->add_option("--shifts-per-decade", a->test.sweep.shifts_per_decade, "real shifts factored per decade of the binder modulus")
+      ->check(CLI::Range(0.1, 10.0))->capture_default_str();
   mc->add_flag("!--no-tension", a->tension, "keep ASBAL's no-tension rule for the binder (default: the bridge pulls)");
   mc->add_option("--out", a->out, "output directory")->capture_default_str();
   mc->add_option("--name", a->name, "file name stem")->capture_default_str();
