@@ -69,8 +69,10 @@ void BM_SweepT342(benchmark::State& state) {
   freq::SplitNetwork net;
   const auto lat = lattice(k);
   net.particles = lat.particles, net.volume = lat.volume, net.models = 1;
-  for (const auto& c : lat.contacts)
-    net.contacts.push_back({c.a, c.b, c.n, c.branch, c.Ra, c.Rb, 1e7, 5e6, 0, 1e6, 5e5, 0, 0});
+  for (const auto& c : lat.contacts) {  // aggregate springs on a third of the contacts: the response is not affine
+    const double kn0 = c.a % 3 == 0 ? 1e7 : 0;
+    net.contacts.push_back({c.a, c.b, c.n, c.branch, c.Ra, c.Rb, kn0, 0.5 * kn0, 0, 1e6, 5e5, 0, 0});
+  }
   std::vector<freq::SweepPoint> pts;
   for (double log_a : {4.0, 2.0, 0.0, -2.0, -4.0})
     for (double f : {25.0, 10.0, 5.0, 1.0, 0.5, 0.1}) {
