@@ -95,14 +95,28 @@ void extend(Mat& V, Mat W) {
 struct Reduced {
   std::vector<Mat> K, F, S;  // Vᵀ K_t V, Vᵀ F_t, S_t V
 };
-Reduced project(const System& sys, const Mat& V) {
-  Reduced r;
-  for (const auto& t : sys.terms) {
-    r.K.push_back(V.transpose() * (t.K * V));
-    r.F.push_back(V.transpose() * t.F);
-    r.S.push_back(t.S * V);
+// Brings the projection up to V's columns: only those from `red`'s size on are new (cost r·k·n, not r²·n).
+void project(const System& sys, const Mat& V, Reduced& red) {
+  const auto r0 = red.K.empty() ? Eigen::Index(0) : red.K[0].rows(), r = V.cols(), k = r - r0;
+  if (red.K.empty()) red.K.resize(sys.terms.size()), red.F.resize(sys.terms.size()), red.S.resize(sys.terms.size());
+  if (k == 0) return;
+  const auto Wn = V.rightCols(k);
+  for (std::size_t t = 0; t < sys.terms.size(); ++t) {
+    const Term& term = sys.terms[t];
+    const Mat KW = term.K * Wn;
+    const Mat VKW = V.transpose() * KW;  // r × k: the new columns (and, by symmetry, rows)
+    Mat K = Mat::Zero(r, r);
+    K.topLeftCorner(r0, r0) = red.K[t];
+    K.rightCols(k) = VKW;
+    K.bottomLeftCorner(k, r0) = VKW.topRows(r0).transpose();
+    red.K[t] = std::move(K);
+    Mat F(r, 6);
+    F << red.F[t], Wn.transpose() * term.F;
+    red.F[t] = std::move(F);
+    Mat S(6, r);
+    S << red.S[t], term.S * Wn;
+    red.S[t] = std::move(S);
   }
-  return r;
 }
 
 std::vector<cplx> coefficients(const System& sys, const SweepPoint& p) {
@@ -201,39 +215,43 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     solver.factor(s, out);
     extend(V, solver.pair());
   }
+  // A point once within the tolerance keeps its solution; the others are solved again in each larger basis.
   std::vector<Evaluated> ev(np);
-  std::vector<CMat> Y(np);
-  auto evaluate_all = [&] {
-    const Reduced red = project(sys, V);
+  std::vector<bool> done(np, false);
+  Reduced red;
+  auto evaluate_open = [&] {
+    project(sys, V, red);
     for (std::size_t i = 0; i < np; ++i) {
+      if (done[i]) continue;
       const auto c = coefficients(sys, points[i]);
-      Y[i] = reduced_solution(red, c);
-      ev[i] = evaluate(sys, c, V * Y[i], net.volume);
+      ev[i] = evaluate(sys, c, V * reduced_solution(red, c), net.volume);
+      done[i] = ev[i].residual <= opt.tolerance;
+      if (done[i]) ev[i].R = CMat();
     }
   };
-  evaluate_all();
-  for (;;) {
-    std::size_t worst = 0;
-    for (std::size_t i = 1; i < np; ++i)
-      if (!(ev[i].residual <= ev[worst].residual)) worst = i;
-    if (ev[worst].residual <= opt.tolerance || out.enrichments >= opt.max_enrichments) break;
+  evaluate_open();
+  while (out.enrichments < opt.max_enrichments) {
+    std::size_t worst = np;
+    for (std::size_t i = 0; i < np; ++i)
+      if (!done[i] && (worst == np || !(ev[i].residual <= ev[worst].residual))) worst = i;
+    if (worst == np) break;
     ++out.enrichments;
     const double s = net.models ? size[worst] : 0.0;
     const bool near = std::any_of(shifts.begin(), shifts.end(), [&](double x) { return std::abs(x - s) <= 0.1 * s; });
     if (std::abs(solver.shift() - s) > 0.1 * s || (net.models == 0 && solver.shift() != 0)) solver.factor(s, out);
-    Mat W(sys.dofs.n, 12);
-    W << solver.solve(ev[worst].R.real()), solver.solve(ev[worst].R.imag());
-    if (!near) {
-      shifts.push_back(s);
-      Mat P = solver.pair();
-      Mat both(sys.dofs.n, 24);
-      both << W, P;
-      W = both;
+    // the preconditioned residuals of the open points this factorisation serves (the worst first, three at most)
+    std::vector<Mat> blocks;
+    for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
+      if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
+      Mat W(sys.dofs.n, 12);
+      W << solver.solve(ev[i].R.real()), solver.solve(ev[i].R.imag());
+      blocks.push_back(std::move(W));
     }
+    if (!near) shifts.push_back(s), blocks.push_back(solver.pair());
     const auto before = V.cols();
-    extend(V, W);
+    for (const auto& W : blocks) extend(V, W);
     if (V.cols() == before) break;  // nothing new: the basis cannot do better
-    evaluate_all();
+    evaluate_open();
   }
   for (std::size_t i = 0; i < np; ++i) {
     if (ev[i].residual > opt.tolerance || !std::isfinite(ev[i].residual)) {
