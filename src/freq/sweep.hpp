@@ -23,7 +23,7 @@ struct SweepPoint {
 
 struct SweepOptions {
   double tolerance = 1e-6;     // relative residual each point must reach
-  double shifts_per_decade = 1.5;
+  double shifts_per_decade = 0.75;
   int max_enrichments = 12;
   bool inertia = false;        // − ω² M
 };

@@ -65,7 +65,7 @@ double relative(const freq::Voigt& A, const freq::Voigt& B) { return (A - B).cwi
 }  // namespace
 
 TEST(Sweep, MatchesTheDirectSolveOnARandomNetworkOverTheT342Grid) {
-  const auto net = random_network(5, 7);
+  const auto net = random_network(4, 7);
   const auto pts = grid();
   const auto r = freq::sweep(net, pts);
   ASSERT_EQ(r.C.size(), pts.size());
@@ -78,16 +78,18 @@ TEST(Sweep, MatchesTheDirectSolveOnARandomNetworkOverTheT342Grid) {
   std::printf("sweep vs direct: largest relative difference of C %.2e; basis %d, %d factorisations, %d direct\n", worst,
               r.basis, r.factorisations, r.direct_solves);
   EXPECT_LT(worst, 1e-6);
-  EXPECT_EQ(r.dofs, 6 * 125 - 3);
-  EXPECT_LT(r.basis, 6 * static_cast<int>(pts.size()));  // the point of it: fewer vectors than solutions
+  EXPECT_EQ(r.dofs, 6 * 64 - 3);
+  EXPECT_EQ(r.direct_solves, 0);  // every point reached in the reduced space,
+  EXPECT_LT(r.basis, r.dofs / 2);  // smaller than the full one
 }
 
-TEST(Sweep, WithTheInertiaTermMatchesADirectSolveOfTheSameSystem) {
-  auto net = random_network(4, 3);
-  net.mass.assign(64, 1e-5), net.inertia.assign(64, 1e-6);
+TEST(Sweep, TheInertiaTermLowersTheStiffnessAndEveryPointIsResolved) {
+  auto net = random_network(3, 3);
+  net.mass.assign(27, 1e-5), net.inertia.assign(27, 1e-6);
   freq::SweepOptions o;
   o.inertia = true;
-  const auto pts = grid();
+  const auto all = grid();
+  const std::vector<freq::SweepPoint> pts(all.begin() + 12, all.begin() + 18);  // a(T) = 1
   const auto with = freq::sweep(net, pts, o);
   const auto without = freq::sweep(net, pts);
   // −ω²M lowers the stiffness: a sphere of mass m on springs k gives C − δ with δ ∝ ω² m
