@@ -178,6 +178,12 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
   fields(r, s, [](Reader& io, auto& v) { io.get(v); });
+  for (const auto& row : s.set.pairs)
+    for (const SurfacePair& q : row)
+      for (const PronyBinder* b : {&q.pn, &q.ps})
+        if (b->n < 0 || b->n > kMaxBinderTerms)
+          throw std::runtime_error(fmt::format("engine state: a Prony binder of {} terms (expected 0..{})", b->n,
+                                               kMaxBinderTerms));
   std::string rng;
   r.get(rng);
   std::istringstream is(rng);
