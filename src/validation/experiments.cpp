@@ -1,6 +1,7 @@
 #include "validation/experiments.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -25,6 +26,7 @@ std::string to_string(Group g) {
     case Group::LeeDass: return "lee_dass";
     case Group::Temperature: return "temperature";
     case Group::Rest: return "rest";
+    case Group::Prony: return "prony";
   }
   return "?";
 }
@@ -39,6 +41,7 @@ Scale Scale::quick() {
   s.lee_dass_cycles = 7000;  // 2000 test cycles, 6 % axial strain
   s.rest_load = 1000;
   s.rest_hold = 300;
+  s.prony_test = 3000;
   s.exact_series = false;
   return s;
 }
@@ -81,6 +84,40 @@ RunSpec constant_p(const Scale& sc, int seed, bool exact, double lmin, bool exte
               {"TEST_C", std::to_string(sc.test_c)},
               {"TEST_D", std::to_string(sc.test_d)}};
   return r;
+}
+
+// The Prony binder of AAB-1 from its model file, binder tension with a strength and film constants:
+// unconfined compression at every temperature at 1e-3 /s, and at 25 °C also at 1e-2 /s (over the same
+// strain: a tenth of the cycles).
+std::vector<RunSpec> prony_runs(const PlanOptions& opt, int seed) {
+  std::vector<RunSpec> runs;
+  std::vector<std::pair<double, double>> cases;  // (T, rate)
+  for (double T : opt.temperatures) cases.emplace_back(T, 1e-3);
+  cases.emplace_back(25, 1e-2);
+  for (const auto& [T, rate] : cases) {
+    RunSpec r;
+    r.group = Group::Prony;
+    r.template_file = "prony_150.dat";
+    r.seed = seed;
+    r.exact = true;
+    r.T_C = T;
+    r.rate = rate;
+    r.unconfined = true;
+    r.id = fmt::format("prony150_{}C_rate{}_s{}", num(T), num(rate), seed);
+    r.fields = {{"TITLE", fmt::format("asbal validate: 150 particles at {} C, Prony binder, BOND, FILM, {} /s, seed {}",
+                                      num(T), num(rate), seed)},
+                {"SEED", std::to_string(seed)},
+                {"MODEL", opt.binder_model_file},
+                {"COHLAW", fmt::format("{} 1 1 {} {}", kCohesionLaw.acoh_ref, kCohesionLaw.Tref_C,
+                                       kCohesionLaw.degrees_per_decade)},
+                {"STRENGTH", fmt::format("{}", kBondStrengthPa)},
+                {"SOFTENING", fmt::format("{}", kBondSofteningMm)},
+                {"T", fmt::format("{}", T)},
+                {"RATE", fmt::format("{}", rate)},
+                {"TEST", std::to_string(std::lround(static_cast<double>(opt.scale.prony_test) * 1e-3 / rate))}};
+    runs.push_back(r);
+  }
+  return runs;
 }
 
 }  // namespace
@@ -136,6 +173,8 @@ std::vector<RunSpec> plan_runs(const PlanOptions& opt, const std::vector<Tempera
         }
     }
   }
+  for (int k = 0; k < opt.seeds; ++k)
+    for (const RunSpec& r : prony_runs(opt, 1995 + k)) runs.push_back(r);
   // The rest period: one seed, the 5 °C and 25 °C binders, both integrations.
   for (const auto& t : temperature) {
     if (t.T_C != 5 && t.T_C != 25) continue;

@@ -12,7 +12,7 @@
 
 namespace asbal::validation {
 
-enum class Group { Example1, Thickness, Extension, LeeDass, Temperature, Rest };
+enum class Group { Example1, Thickness, Extension, LeeDass, Temperature, Rest, Prony };
 std::string to_string(Group g);
 
 struct RunSpec {
@@ -31,6 +31,7 @@ struct RunSpec {
   bool with_binder = true;
   double T_C = 0;
   bool unconfined = false;
+  double rate = 1e-3;         // axial strain rate of the test, 1/s (Prony)
 };
 
 // Cycle counts of the experiments. full(): as the dissertation's decks; quick(): reduced for CI.
@@ -39,6 +40,7 @@ struct Scale {
   long temperature_test = 13600;
   long lee_dass_cycles = 0;   // > 0: Example 2 cut after this many cycles in all
   long rest_load = 3000, rest_hold = 1000;
+  long prony_test = 10000;    // Prony: test cycles (1 % axial strain at 1e-3 /s, the film binder's time step)
   bool exact_series = true;   // also run the temperature series with BINDER EXACT
   static Scale full() { return {}; }
   static Scale quick();
@@ -49,7 +51,11 @@ struct PlanOptions {
   Scale scale = Scale::full();
   std::vector<double> temperatures{5, 15, 25, 35};
   std::string sweep_file = "data/aab1_frequency_sweep.csv";  // the isotherms the temperature decks fit (ISOTHERMS)
+  std::string binder_model_file = "data/aab1_binder_model.json";  // the Prony runs' binder (BMODEL)
 };
+
+// The Prony runs' bond (BOND): tensile strength (Pa) on A_pap and softening separation (mm).
+inline constexpr double kBondStrengthPa = 1e6, kBondSofteningMm = 0.01;
 
 // Every run of the validation; `temperature` holds the inputs at each of opt.temperatures.
 std::vector<RunSpec> plan_runs(const PlanOptions& opt, const std::vector<TemperatureInputs>& temperature);

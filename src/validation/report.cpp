@@ -13,6 +13,7 @@
 
 #include "rheology/aab1.hpp"
 #include "validation/deck_template.hpp"
+#include "validation/report_prony.hpp"
 #include "validation/report_util.hpp"
 
 namespace asbal::validation {
@@ -411,6 +412,14 @@ ReportFiles write_report(const Validation& v, double total_seconds) {
     for (int k = 9; k <= 13; ++k) {
       const char* stem[] = {"q", "ev", "coord", "dry", "asphalt"};
       body("{}\n", img(fmt::format("fig4_{}_constp_{}", k, stem[k - 9]), fmt::format("Figure 4.{}", k)));
+    }
+    const PronyFindings pf = prony_findings(v);
+    if (!pf.markdown.empty()) {
+      body("{}", pf.markdown);
+      summary.push_back({"Prony binder + BOND + FILM: unconfined peak q falls with temperature in every seed", "falls",
+                         kNaN, pf.peaks, kNaN, yes(pf.falling_every_seed)});
+      summary.push_back({"Prony binder + BOND + FILM: higher peak q at the higher strain rate (25 °C) in every seed",
+                         "higher", kNaN, "see §5", kNaN, yes(pf.faster_higher_every_seed)});
     }
   }
 

@@ -29,6 +29,8 @@ Validation run_validation(const ValidateOptions& opt) {
   v.seeds = opt.quick ? 1 : opt.seeds;
   PlanOptions po;
   po.sweep_file = fs::absolute(fs::path(opt.source_dir) / "data" / "aab1_frequency_sweep.csv").lexically_normal().string();
+  po.binder_model_file =
+      fs::absolute(fs::path(opt.source_dir) / "data" / "aab1_binder_model.json").lexically_normal().string();
   const auto sweep = rheology::read_sweep_file(po.sweep_file);
   for (double T : {5.0, 15.0, 25.0, 35.0}) v.temperature.push_back(temperature_inputs(sweep, T));
 

@@ -49,7 +49,7 @@ TEST(ValidationTrends, QuickRunsShowTheDissertationsTrends) {
   o.work_dir = (fs::temp_directory_path() / ("asbal_validation_trends_" + std::to_string(getpid()))).string();
   o.quick = true;
   o.workers = 2;
-  o.groups = {Group::Example1, Group::Extension, Group::LeeDass, Group::Temperature};
+  o.groups = {Group::Example1, Group::Extension, Group::LeeDass, Group::Temperature, Group::Prony};
   const Validation v = run_validation(o);
   fs::remove_all(o.work_dir);
 
@@ -89,6 +89,19 @@ TEST(ValidationTrends, QuickRunsShowTheDissertationsTrends) {
   ASSERT_EQ(wb.size(), 1u);
   ASSERT_EQ(nb.size(), 1u);
   EXPECT_GT(coordination_after_1pct(*wb[0]), coordination_after_1pct(*nb[0]));
+
+  // The Prony binder with BOND and FILM: the unconfined peak falls with temperature (measured in the
+  // full runs 247 > 160 > 127 > 114 kPa, seed 1995) and rises with the strain rate at 25 °C (127 kPa
+  // at 1e-3 /s, 505 at 1e-2 /s).
+  auto prony = [&](double T, double rate) {
+    const auto r = v.select([&](const RunSpec& s) { return s.group == Group::Prony && s.T_C == T && s.rate == rate; });
+    EXPECT_EQ(r.size(), 1u) << T << " C, " << rate << " /s";
+    return r.empty() ? 0.0 : peak_q_kPa(*r[0]);
+  };
+  EXPECT_GT(prony(5, 1e-3), prony(15, 1e-3));
+  EXPECT_GT(prony(15, 1e-3), prony(25, 1e-3));
+  EXPECT_GT(prony(25, 1e-3), prony(35, 1e-3));
+  EXPECT_GT(prony(25, 1e-2), prony(25, 1e-3));
 }
 
 }  // namespace
