@@ -25,7 +25,7 @@ PronyFindings prony_findings(const Validation& v) {
   line(fmt::format(
       "Deck `validation/prony_150.dat`: the same specimen and compaction; at the test `CONSTANTS FILM`, "
       "`BMODEL data/aab1_binder_model.json` (AAB-1's Prony series at 25 °C with its shift law: one binder, "
-      "every temperature), `TENSION ON`, `BOND {:g} {:g}` (tensile strength {:g} MPa on A_pap, softening over "
+      "every temperature), `TENSION ON`, `BOND {:.0f} {:g}` (tensile strength {:g} MPa on A_pap, softening over "
       "{:g} mm), the cohesion law of the series, unconfined compression (S11 = S22 = 0) for {} cycles at "
       "1e-3 /s and, at 25 °C, also at 1e-2 /s over the same strain (a tenth of the cycles). The film binder is far stiffer than kn (its glassy modulus "
       "times A_pap/Lmin), so the time step is about 14 times shorter than the other decks' and the test "
