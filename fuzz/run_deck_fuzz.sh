@@ -15,10 +15,8 @@ cp examples/*.dat "$out/corpus_parser/"
 cp examples/*.dat "$out/corpus_run/"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I src
        -isystem /usr/include/eigen3)
-clang++ "${flags[@]}" fuzz/deck_parser_fuzz.cpp src/deck/lexer.cpp src/deck/commands.cpp src/deck/parser.cpp \
-  -lfmt -o "$out/deck_parser_fuzz"
-# The interpreter's fuzz target links the library's sources (not the CMake objects: those are g++'s,
-# without the fuzzer's coverage).
+# Both targets link the library's sources compiled here (not the CMake objects: those are g++'s,
+# without the fuzzer's coverage); the parser reaches the temperature laws, and they the rheology.
 objs="$out/run_objs"
 mkdir -p "$objs"
 srcs=(src/rheology/*.cpp src/plot/*.cpp src/dem/*.cpp src/deck/*.cpp)
@@ -33,8 +31,9 @@ for s in "${srcs[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p"; done
-clang++ "${flags[@]}" -fopenmp fuzz/deck_run_fuzz.cpp "$objs"/*.o $(pkg-config --libs cairo) -lfmt -lnlopt \
-  -o "$out/deck_run_fuzz"
+for t in deck_parser_fuzz deck_run_fuzz; do
+  clang++ "${flags[@]}" -fopenmp "fuzz/$t.cpp" "$objs"/*.o $(pkg-config --libs cairo) -lfmt -lnlopt -o "$out/$t"
+done
 limit=(-max_total_time="$seconds")
 [ "$runs" -gt 0 ] && limit=(-runs="$runs")
 for t in deck_parser_fuzz deck_run_fuzz; do
