@@ -22,13 +22,7 @@ std::string pulled(const std::string& bond) {
          bond + "\nGRID 2E-2 0 0 0 0 0\nSERIES 1\nC 400\nSTOP\n";
 }
 
-RunSummary run_text(const std::string& text, const std::string& dir) {
-  write_text(dir + "/b.dat", text);
-  RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  return run_deck_file(dir + "/b.dat", o);
-}
+RunSummary run_text(const std::string& text, const std::string& dir) { return testing::run_deck_text(text, dir, "b"); }
 
 TEST(DeckBond, TheCsvCountsTheBridgeIntactThenBroken) {
   const std::string dir = scratch_dir("bond");

@@ -18,13 +18,7 @@ using testing::scratch_dir;
 using testing::small_deck_head;
 using testing::write_text;
 
-RunSummary run_text(const std::string& text, const std::string& dir) {
-  write_text(dir + "/z.dat", text);
-  RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  return run_deck_file(dir + "/z.dat", o);
-}
+RunSummary run_text(const std::string& text, const std::string& dir) { return testing::run_deck_text(text, dir, "z"); }
 
 TEST(DeckStrainReset, ZeroStrainStartsTheTestAndPostFromIt) {
   std::string dir = scratch_dir("zero");

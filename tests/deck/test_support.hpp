@@ -32,6 +32,15 @@ inline void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+// Runs `text` as dir/NAME.dat, its outputs in dir, quietly.
+inline RunSummary run_deck_text(const std::string& text, const std::string& dir, const std::string& name) {
+  write_text(dir + "/" + name + ".dat", text);
+  RunOptions o;
+  o.out_dir = dir;
+  o.quiet = true;
+  return run_deck_file(dir + "/" + name + ".dat", o);
+}
+
 // A 12-sphere deck (radius 5 in a 40 mm cube), the material of Example 1.
 inline std::string small_deck_head() {
   return "START 40 40 40 8 20 0\nsmall test\nRAD 5 1\nGEN 12 1 1\n"
