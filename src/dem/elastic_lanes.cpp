@@ -411,7 +411,7 @@ void asbal1995_binder_lanes(const ElasticLaneInput& in, double limit, int k0, in
   lanes_for<LaneBinder::Asbal1995>(in, limit, k0, n, out);
 }
 
-ASBAL_LANE_CLONES __attribute__((flatten))  // (the branches' law/ pieces in each clone's vector units)
+ASBAL_LANE_CLONES ASBAL_LANE_FLATTEN
 void prony_binder_lanes(const ElasticLaneInput& in, double limit, int k0, int n, ElasticLaneOutput& out) {
   lanes_for<LaneBinder::Prony>(in, limit, k0, n, out);
 }

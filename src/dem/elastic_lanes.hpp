@@ -18,6 +18,13 @@
 #else
 #define ASBAL_LANE_CLONES
 #endif
+// Inlining everything a clone calls, so that it runs in the clone's vector units (GCC; clang refuses
+// flatten beside target_clones and is only the fuzzers' compiler here).
+#if defined(__GNUC__) && !defined(__clang__)
+#define ASBAL_LANE_FLATTEN __attribute__((flatten))
+#else
+#define ASBAL_LANE_FLATTEN
+#endif
 
 namespace asbal::dem {
 
