@@ -20,7 +20,7 @@ enum class CommandId {
   Binder, Constants, Tension, Seed, Paraview, Series,
   // temperature (src/deck/temperature.hpp)
   Bmodel, Isotherms, Cohlaw, Expansion, Temperature,
-  // bonds that break (docs/model.md §4.5)
+  // bonds that break (docs/model.md §4.4)
   Bond,
   Count_  // number of commands
 };

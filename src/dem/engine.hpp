@@ -171,7 +171,7 @@ class Engine {
   void set_constants_mode(ConstantsMode m);            // default AsGiven
   void set_binder_tension(bool on);                    // default off (ASBAL)
   // BOND: a binder bridge whose tension reaches strength × A_pap (stress × area) softens to nothing
-  // over `softening` (length; 0: it breaks at once) and is then broken (docs/model.md §4.5). Needs
+  // over `softening` (length; 0: it breaks at once) and is then broken (docs/model.md §4.4). Needs
   // binder tension (cycle() refuses a strength without it). strength 0: bonds never break.
   void set_bond(double strength, double softening);
   void set_contact_law(const std::string& name);       // default "asbal"; see contact_law_names()

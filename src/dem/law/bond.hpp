@@ -1,4 +1,4 @@
-// A binder bridge that can break (docs/model.md §4.5), with binder tension kept (TENSION ON): intact
+// A binder bridge that can break (docs/model.md §4.4), with binder tension kept (TENSION ON): intact
 // until its binder's tensile force reaches F_t = strength × A_pap; then softening, its tension capped
 // by F_t·(1 − d) where d is the fraction of the softening separation the gap has opened beyond its
 // value at the onset (d never decreases); at d = 1 broken for good: the binder carries nothing,
