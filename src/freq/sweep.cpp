@@ -110,11 +110,13 @@ void project(const System& sys, const Mat& V, Reduced& red) {
     K.rightCols(k) = VKW;
     K.bottomLeftCorner(k, r0) = VKW.topRows(r0).transpose();
     red.K[t] = std::move(K);
-    Mat F(r, 6);
-    F << red.F[t], Wn.transpose() * term.F;
+    Mat F(r, 6);  // (by blocks: the first projection has no old rows, which a comma initializer refuses)
+    if (r0 > 0) F.topRows(r0) = red.F[t];
+    F.bottomRows(k) = Wn.transpose() * term.F;
     red.F[t] = std::move(F);
     Mat S(6, r);
-    S << red.S[t], term.S * Wn;
+    if (r0 > 0) S.leftCols(r0) = red.S[t];
+    S.rightCols(k) = term.S * Wn;
     red.S[t] = std::move(S);
   }
 }
