@@ -55,11 +55,14 @@ std::string num(double v) { return fmt::format("{:.6g}", v); }
 // and radii are rounded as the decks printed them before the temperature commands (6 digits, 6
 // decimals), so that the runs and the report stay as they were (to the bit).
 constexpr int kBinderDigits = 6, kRadiusDecimals = 6;
-void temperature_fields(Fields& f, const PlanOptions& opt, double T_C) {
+std::string cohlaw_field() {
   const deck::CohesionLaw& c = kCohesionLaw;
+  return fmt::format("{} 1 1 {} {}", c.acoh_ref, c.Tref_C, c.degrees_per_decade);
+}
+void temperature_fields(Fields& f, const PlanOptions& opt, double T_C) {
   f["T"] = fmt::format("{}", T_C);
   f["SWEEP"] = opt.sweep_file;
-  f["COHLAW"] = fmt::format("{} 1 1 {} {}", c.acoh_ref, c.Tref_C, c.degrees_per_decade);
+  f["COHLAW"] = cohlaw_field();
   f["DIGITS"] = std::to_string(kBinderDigits);
 }
 
@@ -108,8 +111,7 @@ std::vector<RunSpec> prony_runs(const PlanOptions& opt, int seed) {
                                       num(T), num(rate), seed)},
                 {"SEED", std::to_string(seed)},
                 {"MODEL", opt.binder_model_file},
-                {"COHLAW", fmt::format("{} 1 1 {} {}", kCohesionLaw.acoh_ref, kCohesionLaw.Tref_C,
-                                       kCohesionLaw.degrees_per_decade)},
+                {"COHLAW", cohlaw_field()},
                 {"STRENGTH", fmt::format("{}", kBondStrengthPa)},
                 {"SOFTENING", fmt::format("{}", kBondSofteningMm)},
                 {"T", fmt::format("{}", T)},
