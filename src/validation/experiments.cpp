@@ -90,13 +90,13 @@ RunSpec constant_p(const Scale& sc, int seed, bool exact, double lmin, bool exte
 }
 
 // The Prony binder of AAB-1 from its model file, binder tension with a strength and film constants:
-// unconfined compression at every temperature at 1e-3 /s, and at 25 °C also at 1e-2 /s (over the same
-// strain: a tenth of the cycles).
+// unconfined compression at every temperature at 1e-3 /s and at 1e-2 /s (over the same strain: a tenth of
+// the cycles).
 std::vector<RunSpec> prony_runs(const PlanOptions& opt, int seed) {
   std::vector<RunSpec> runs;
   std::vector<std::pair<double, double>> cases;  // (T, rate)
-  for (double T : opt.temperatures) cases.emplace_back(T, 1e-3);
-  cases.emplace_back(25, 1e-2);
+  for (double rate : {1e-3, 1e-2})
+    for (double T : opt.temperatures) cases.emplace_back(T, rate);
   for (const auto& [T, rate] : cases) {
     RunSpec r;
     r.group = Group::Prony;

@@ -418,7 +418,7 @@ ReportFiles write_report(const Validation& v, double total_seconds) {
       body("{}", pf.markdown);
       summary.push_back({"Prony binder + BOND + FILM: unconfined peak q falls with temperature in every seed", "falls",
                          kNaN, pf.peaks, kNaN, yes(pf.falling_every_seed)});
-      summary.push_back({"Prony binder + BOND + FILM: higher peak q at the higher strain rate (25 °C) in every seed",
+      summary.push_back({"Prony binder + BOND + FILM: higher peak q at the higher strain rate at every temperature in every seed",
                          "higher", kNaN, "see §5", kNaN, yes(pf.faster_higher_every_seed)});
     }
   }

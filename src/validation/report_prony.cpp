@@ -27,7 +27,7 @@ PronyFindings prony_findings(const Validation& v) {
       "`BMODEL data/aab1_binder_model.json` (AAB-1's Prony series at 25 °C with its shift law: one binder, "
       "every temperature), `TENSION ON`, `BOND {:.0f} {:g}` (tensile strength {:g} MPa on A_pap, softening over "
       "{:g} mm), the cohesion law of the series, unconfined compression (S11 = S22 = 0) for {} cycles at "
-      "1e-3 /s and, at 25 °C, also at 1e-2 /s over the same strain (a tenth of the cycles). The film binder is far stiffer than kn (its glassy modulus "
+      "1e-3 /s and at 1e-2 /s over the same strain (a tenth of the cycles). The film binder is far stiffer than kn (its glassy modulus "
       "times A_pap/Lmin), so the time step is about 14 times shorter than the other decks' and the test "
       "covers about 1 % axial strain.\n",
       kBondStrengthPa, kBondSofteningMm, kBondStrengthPa / 1e6, kBondSofteningMm, v.scale.prony_test));
@@ -54,18 +54,28 @@ PronyFindings prony_findings(const Validation& v) {
     f.falling_every_seed = f.falling_every_seed && p.size() == v.temperature.size();
     for (std::size_t k = 1; k < p.size(); ++k) f.falling_every_seed = f.falling_every_seed && p[k] < p[k - 1];
   }
-  const auto slow = v.select([](const RunSpec& s) { return is_prony(s, 25, 1e-3); });
-  const auto fast = v.select([](const RunSpec& s) { return is_prony(s, 25, 1e-2); });
-  f.faster_higher_every_seed = !fast.empty() && fast.size() == slow.size();
-  std::string pairs;
-  for (std::size_t k = 0; k < std::min(slow.size(), fast.size()); ++k) {
-    f.faster_higher_every_seed = f.faster_higher_every_seed && peak_q_kPa(*fast[k]) > peak_q_kPa(*slow[k]);
-    pairs += fmt::format("{}{:.0f} → {:.0f}", pairs.empty() ? "" : ", ", peak_q_kPa(*slow[k]), peak_q_kPa(*fast[k]));
+  line(fmt::format("\nProny peak q falling with temperature in every seed: {} (means {} kPa).\n",
+                   f.falling_every_seed ? "yes" : "**no**", peaks));
+  line("Rate: the same specimens at 1e-3 and 1e-2 /s over the same strain.\n");
+  line("| T (°C) | peak q at 1e-3 /s (kPa) | peak q at 1e-2 /s (kPa) | by seed, 1e-3 → 1e-2 /s (kPa) | higher at the higher rate in every seed |");
+  line("|---|---|---|---|---|");
+  f.faster_higher_every_seed = true;
+  for (const auto& t : v.temperature) {
+    const double T = t.T_C;
+    const auto slow = v.select([T](const RunSpec& s) { return is_prony(s, T, 1e-3); });
+    const auto fast = v.select([T](const RunSpec& s) { return is_prony(s, T, 1e-2); });
+    bool higher = !fast.empty() && fast.size() == slow.size();
+    std::string pairs;
+    for (std::size_t k = 0; k < std::min(slow.size(), fast.size()); ++k) {
+      higher = higher && peak_q_kPa(*fast[k]) > peak_q_kPa(*slow[k]);
+      pairs += fmt::format("{}{:.0f} → {:.0f}", pairs.empty() ? "" : ", ", peak_q_kPa(*slow[k]), peak_q_kPa(*fast[k]));
+    }
+    f.faster_higher_every_seed = f.faster_higher_every_seed && higher;
+    line(fmt::format("| {:.0f} | {} | {} | {} | {} |", T, fmt_stat(over(slow, peak_q_kPa), 0),
+                     fmt_stat(over(fast, peak_q_kPa), 0), pairs, higher ? "yes" : "**no**"));
   }
+  line("");
   f.peaks = peaks;
-  line(fmt::format("\nProny peak q falling with temperature in every seed: {} (means {} kPa). At 25 °C, 1e-3 → "
-                   "1e-2 /s, peak q by seed: {} kPa; higher at the higher rate in every seed: {}.\n",
-                   f.falling_every_seed ? "yes" : "**no**", peaks, pairs, f.faster_higher_every_seed ? "yes" : "**no**"));
   f.markdown = md;
   return f;
 }

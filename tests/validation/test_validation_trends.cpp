@@ -91,8 +91,8 @@ TEST(ValidationTrends, QuickRunsShowTheDissertationsTrends) {
   EXPECT_GT(coordination_after_1pct(*wb[0]), coordination_after_1pct(*nb[0]));
 
   // The Prony binder with BOND and FILM: the unconfined peak falls with temperature (measured in the
-  // full runs 247 > 160 > 127 > 114 kPa, seed 1995) and rises with the strain rate at 25 °C (127 kPa
-  // at 1e-3 /s, 505 at 1e-2 /s).
+  // full runs 247 > 160 > 127 > 114 kPa, seed 1995) and rises with the strain rate at every temperature
+  // (seed 1995, 1e-3 → 1e-2 /s: 247 → 2473, 160 → 1098, 127 → 505, 114 → 237 kPa).
   auto prony = [&](double T, double rate) {
     const auto r = v.select([&](const RunSpec& s) { return s.group == Group::Prony && s.T_C == T && s.rate == rate; });
     EXPECT_EQ(r.size(), 1u) << T << " C, " << rate << " /s";
@@ -101,7 +101,7 @@ TEST(ValidationTrends, QuickRunsShowTheDissertationsTrends) {
   EXPECT_GT(prony(5, 1e-3), prony(15, 1e-3));
   EXPECT_GT(prony(15, 1e-3), prony(25, 1e-3));
   EXPECT_GT(prony(25, 1e-3), prony(35, 1e-3));
-  EXPECT_GT(prony(25, 1e-2), prony(25, 1e-3));
+  for (double T : {5.0, 15.0, 25.0, 35.0}) EXPECT_GT(prony(T, 1e-2), prony(T, 1e-3)) << T << " C";
 }
 
 }  // namespace

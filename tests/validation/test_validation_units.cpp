@@ -44,7 +44,7 @@ TEST(ValidationPlan, EveryDeckParses) {
   PlanOptions o;
   o.seeds = 1;
   const auto runs = plan_runs(o, t);
-  EXPECT_EQ(runs.size(), 2u + 3 + 1 + 2 + 16 + 4 + 5);
+  EXPECT_EQ(runs.size(), 2u + 3 + 1 + 2 + 16 + 4 + 8);  // Prony: 4 temperatures × 2 rates
   for (const auto& r : runs) {
     const deck::Deck d = deck::parse_deck(make_deck(r, ASBAL_SOURCE_DIR), r.id + ".dat");
     long cycles = 0;
