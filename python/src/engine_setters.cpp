@@ -2,10 +2,12 @@
 // deck's checks, driven by the deck's own command table (deck/commands.cpp), so that a wrong value
 // is refused with the words of `asbal run` ("RADIUS: argument 'isize': expected a size type 1-5, got
 // '7'"). Every call on the engine's setters is in this file.
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -20,6 +22,25 @@ namespace {
 using deck::ArgKind;
 using deck::CommandId;
 using deck::Keyword;
+
+// A Prony element from a dict k, tau[, k_inf] (asbal.temperature.prony_binder's form; n is implied).
+dem::PronyBinder prony_of(const py::dict& d, const char* direction) {
+  dem::PronyBinder p;
+  if (d.empty()) return p;
+  const auto k = d.contains("k") ? d["k"].cast<std::vector<double>>() : std::vector<double>{};
+  const auto tau = d.contains("tau") ? d["tau"].cast<std::vector<double>>() : std::vector<double>{};
+  if (k.size() != tau.size())
+    throw py::value_error(fmt::format("PRONY ({}): k has {} terms and tau {}; expected the same count", direction,
+                                      k.size(), tau.size()));
+  if (k.size() > static_cast<std::size_t>(dem::kMaxBinderTerms))
+    throw py::value_error(fmt::format("PRONY ({}): {} terms; expected at most {}", direction, k.size(),
+                                      dem::kMaxBinderTerms));
+  p.n = static_cast<int>(k.size());
+  std::copy(k.begin(), k.end(), p.k.begin());
+  std::copy(tau.begin(), tau.end(), p.tau.begin());
+  if (d.contains("k_inf")) p.k_inf = d["k_inf"].cast<double>();
+  return p;
+}
 
 // Checks values against the deck's argument kinds of the command's form; throws ValueError.
 void check(CommandId id, std::initializer_list<double> values, std::size_t form = 0, long nball = 0) {
@@ -210,6 +231,13 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
     }, py::arg("strength"), py::arg("softening"),
     "BOND strength softening: binder bridges break at strength (Pa, on the binder area) after softening "
     "over `softening` (mm); needs tension(True).");
+  c.def("binder_prony", [](E& e, int i, int j, const py::dict& normal, const py::dict& shear) {
+      e.engine.set_binder_prony(i, j, prony_of(normal, "normal"), prony_of(shear, "shear"));
+    }, py::arg("isurf"), py::arg("jsurf"), py::arg("normal"), py::arg("shear"),
+    "A Prony binder in place of the pair's Burgers element (what TEMPERATURE sets from a Prony BMODEL): "
+    "each direction a dict k (strengths), tau (relaxation times, s), k_inf (equilibrium spring, default 0) "
+    "as asbal.temperature.prony_binder gives it; strengths in Pa with CONSTANTS FILM, force/length "
+    "otherwise; an empty dict is no element in that direction. At most 32 terms.");
   c.def("seed", [](E& e, long n) {
       check(C::Seed, {double(n)});
       e.check_no_views("SEED");

@@ -72,3 +72,30 @@ def test_set_burgers_on_an_engine_runs_as_the_deck(tmp_path):
     tp.set_burgers(e, 2e8, 1e8, 1, 1, tp.Binder.isotherms(SWEEP), 15.0)
     e.cycle(200)
     assert e.measure()["s0"] == from_deck.final["s0"]
+
+
+def test_set_prony_on_an_engine_runs_as_the_deck(tmp_path):
+    deck = ("START 40 40 40 8 20 0\nt\nRAD 5 1\nGEN 12 1 1\nNO 2E8 1 1 0 0 0 0\nSH 1E8 1 1 0 0 0 0\n"
+            "FRIC 0.5 1 1 0\nCOHE 0 1 1 1E5 0.4\nDAMP .5 .25 0 0\nDENS 1000 1\nFRAC 0.05\nGRID -2E-2 -2E-2 -2E-2 0 0 0\n")
+    from_deck = asbal.run_deck_text(deck + f"BMODEL {MODEL} 1 1 LN=1E-3 LS=5E-4\nTEMPERATURE 15\nC 200\n",
+                                    out=tmp_path)
+    e = asbal.Engine(40, 40, 40, 8, 20)
+    e.radius(5, 1)
+    e.generate(12, 1, 1)
+    e.normal(2e8, 1, 1, 0, 0, 0, 0)
+    e.shear(1e8, 1, 1, 0, 0, 0, 0)
+    e.friction(0.5, 1, 1, 0)
+    e.cohesion(0, 1, 1, 1e5, 0.4)
+    e.damping(0.5, 0.25, 0, 0)
+    e.density(1000, 1)
+    e.fraction(0.05)
+    e.grid(-2e-2, -2e-2, -2e-2, 0, 0, 0)
+    tp.set_prony(e, 1, 1, tp.Binder.model(MODEL), 15.0, ln=1e-3, ls=5e-4)
+    e.cycle(200)
+    m = e.measure()
+    assert m["n_type2"] > 0 and m["s0"] != 0
+    assert m["s0"] == from_deck.final["s0"]  # bitwise: the same element, set the same way
+    with pytest.raises(ValueError, match="at most 32"):
+        e.binder_prony(1, 1, {"k": [1.0] * 33, "tau": [1.0] * 33}, {})
+    with pytest.raises(ValueError, match="PRONY"):
+        e.binder_prony(1, 1, {"k": [-1.0], "tau": [1.0]}, {})
