@@ -72,6 +72,20 @@ csv_columns() for units): cycle, time, lx ly lz, e11 e22 e33 ev ed, s11 ... s31,
 vma, coord, n_type1, n_type2, sliding, ke, dt, n_contacts, n_force, n_sliding, s1ms2, ed11 ... ed12,
 max_disp, max_rot, max_overlap; plus shear_step.)doc");
   c.def("time_step", [](const E& e) { return e.engine.time_step(); }, "Δt (s) of the next cycle.");
+  c.def("time_step_check", [](const E& e) {
+      const dem::Engine::TimeStepCheck t = e.engine.time_step_check();
+      py::dict d;
+      d["dt"] = t.dt;
+      d["k_max"] = t.k_max;
+      d["k_total"] = t.k_total;
+      d["fraction"] = t.fraction;
+      d["effective_fraction"] = t.effective_fraction;
+      d["safe_fraction"] = t.safe_fraction;
+      d["unsafe"] = t.unsafe;
+      return d;
+    }, "The step against every binder's stiffness (docs/model.md §6): dt (s), k_max (the rule's stiffness), "
+       "k_total (every binder's instantaneous stiffness counted), fraction, effective_fraction = fraction "
+       "sqrt(k_total/k_max), safe_fraction and unsafe (effective_fraction above it; `asbal run` warns).");
   c.def_property_readonly("particle_count", [](const E& e) { return e.engine.particle_count(); });
   c.def_property_readonly("capacity", [](const E& e) { return e.engine.capacity(); }, "nball of START");
   c.def_property_readonly("contact_count", [](const E& e) { return e.engine.contact_count(); });

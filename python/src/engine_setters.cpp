@@ -219,6 +219,11 @@ void bind_engine_setters(py::class_<PyEngine>& c) {
       e.engine.set_constants_mode(keyword(C::Constants, how) == "FILM" ? dem::ConstantsMode::FromBinderFilm
                                                                       : dem::ConstantsMode::AsGiven);
     }, py::arg("mode"), "CONSTANTS AS-GIVEN|FILM: binder contact constants as given or from the binder film.");
+  c.def("timestep", [](E& e, const std::string& rule) {
+      e.engine.set_time_step_rule(keyword(C::Timestep, rule) == "TOTAL" ? dem::TimeStepRule::Total
+                                                                        : dem::TimeStepRule::Asbal1995);
+    }, py::arg("rule"), "TIMESTEP ASBAL1995|TOTAL: k_max of the time step counts a Burgers binder given "
+    "AS-GIVEN too (TOTAL), or not (ASBAL1995, the 1995 rule and the default).");
   c.def("tension", [](E& e, py::object on) {
       const bool b = py::isinstance<py::str>(on) ? keyword(C::Tension, on.cast<std::string>()) == "ON" : on.cast<bool>();
       e.engine.set_binder_tension(b);

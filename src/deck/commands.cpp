@@ -23,6 +23,7 @@ constexpr Keyword kProbe[] = {{"E11", "E11"}, {"E22", "E22"}, {"E33", "E33"},
                               {"E1M2", "E1M2"}, {"E2M3", "E2M3"}, {"E3M1", "E3M1"}};
 constexpr Keyword kBinder[] = {{"EXACT", "E"}, {"ASBAL1995", "A"}};
 constexpr Keyword kConstants[] = {{"AS-GIVEN", "A"}, {"FILM", "F"}};
+constexpr Keyword kTimestep[] = {{"ASBAL1995", "A"}, {"TOTAL", "T"}};
 constexpr Keyword kBinderSettings[] = {{"LN", "LN"}, {"LS", "LS"}, {"MASTIC", "MASTIC"}, {"DIGITS", "DIGITS"}};
 constexpr Keyword kExpansionSettings[] = {{"DECIMALS", "DECIMALS"}};
 constexpr Keyword kTemperatureParts[] = {{"BINDER", "B"}, {"COHESION", "C"}, {"RADII", "R"}};
@@ -115,6 +116,7 @@ std::vector<CommandSpec> build_table() {
       {C::Temperature, "TEMPERATURE", "TEMP", {upto(1, {r("T"), {"parts", K::KeywordList, kTemperatureParts}})},
        "T [BINDER] [COHESION] [RADII]"},
       {C::Bond, "BOND", "BOND", {all({r("strength"), r("softening")})}, "strength softening"},
+      {C::Timestep, "TIMESTEP", "TIM", {all({kw("ASBAL1995|TOTAL", kTimestep)})}, "ASBAL1995|TOTAL"},
   };
   return t;
 }

@@ -20,8 +20,8 @@ enum class CommandId {
   Binder, Constants, Tension, Seed, Paraview, Series,
   // temperature (src/deck/temperature.hpp)
   Bmodel, Isotherms, Cohlaw, Expansion, Temperature,
-  // bonds that break (docs/model.md §4.4)
-  Bond,
+  // bonds that break (docs/model.md §4.4); the time-step rule (§6)
+  Bond, Timestep,
   Count_  // number of commands
 };
 inline constexpr int command_count = static_cast<int>(CommandId::Count_);

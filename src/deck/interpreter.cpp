@@ -43,6 +43,7 @@ struct Interpreter::Session {
   std::vector<std::string> files;
   bool stopped = false;
   bool progress_shown = false;
+  bool time_step_warned = false;          // once a run (docs/model.md §6)
   Clock::time_point last_progress{};
 
   Session(const Deck& d, RunOptions o) : deck(d), opt(std::move(o)) {}
@@ -224,6 +225,19 @@ void do_cycle(S& s, const Command& c) {
     else if (v.key == "S1MS2") t.s1ms2 = v.value;
   }
   long n = c.integer(0);
+  if (!s.time_step_warned) {
+    const dem::Engine::TimeStepCheck step = e.time_step_check();
+    if (step.unsafe) {
+      s.time_step_warned = true;
+      const std::string w = fmt::format(
+          "line {}: the binder's instantaneous stiffness {:g} is {:.3g} times the step's k_max {:g}, so the step is "
+          "{:.3g} of its critical one (FRACTION {:g}), above the safe {:.3g}: give TIMESTEP TOTAL or a smaller FRACTION",
+          c.line, step.k_total, step.k_total / step.k_max, step.k_max, step.effective_fraction, step.fraction,
+          step.safe_fraction);
+      s.log->line("warning: " + w);
+      if (!s.opt.quiet) std::fprintf(stderr, "asbal: warning: %s\n", w.c_str());
+    }
+  }
   auto t0 = Clock::now();
   const long start_cycle = e.cycle_count(), deck_before = s.cycles_done;
   dem::Engine::Progress progress;
@@ -367,6 +381,9 @@ void do_bond(S& s, const Command& c) {
     throw std::invalid_argument("BOND: a tensile strength needs binder tension; give TENSION ON before BOND");
   s.eng().set_bond(c.real(0), c.real(1));
 }
+void do_timestep(S& s, const Command& c) {
+  s.eng().set_time_step_rule(c.words[0] == "TOTAL" ? dem::TimeStepRule::Total : dem::TimeStepRule::Asbal1995);
+}
 void do_seed(S& s, const Command& c) { s.eng().set_seed(static_cast<std::uint64_t>(c.integer(0))); }
 void do_paraview(S& s, const Command& c) {
   s.paraview_every = c.integer(0);
@@ -403,7 +420,7 @@ constexpr Binding kHandlers[] = {
     {CommandId::Seed, do_seed},         {CommandId::Paraview, do_paraview}, {CommandId::Series, do_series},
     {CommandId::Bmodel, do_binder_model}, {CommandId::Isotherms, do_binder_model}, {CommandId::Cohlaw, do_cohlaw},
     {CommandId::Expansion, do_expansion}, {CommandId::Temperature, do_temperature},
-    {CommandId::Bond, do_bond},
+    {CommandId::Bond, do_bond},         {CommandId::Timestep, do_timestep},
 };
 static_assert(std::size(kHandlers) == command_count, "every command needs an engine binding");
 constexpr bool bindings_in_order() {

@@ -233,6 +233,11 @@ void Engine::set_binder_integration(BinderIntegration b) {
     throw std::invalid_argument(fmt::format("BINDER: unknown integration {}", static_cast<int>(b)));
   impl_->s.set.integration = b;
 }
+void Engine::set_time_step_rule(TimeStepRule r) {
+  if (r != TimeStepRule::Asbal1995 && r != TimeStepRule::Total)
+    throw std::invalid_argument(fmt::format("TIMESTEP: unknown rule {}", static_cast<int>(r)));
+  impl_->s.set.time_step_rule = r;
+}
 void Engine::set_constants_mode(ConstantsMode m) {
   if (m != ConstantsMode::AsGiven && m != ConstantsMode::FromBinderFilm)
     throw std::invalid_argument(fmt::format("CONSTANTS: unknown mode {}", static_cast<int>(m)));
@@ -276,6 +281,7 @@ void EngineTesting::set_vector_law(Engine& e, bool on) { e.impl_->vector_law = o
 void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
 
 double Engine::time_step() const { return impl_->dt(); }
+Engine::TimeStepCheck Engine::time_step_check() const { return impl_->time_step_check(); }
 
 void Engine::Impl::step(double dt, const ServoTargets& targets) {
   stress_due = record || targets.any();

@@ -169,6 +169,7 @@ class Engine {
   // --- extensions ------------------------------------------------------------------------------
   void set_binder_integration(BinderIntegration b);   // default Exact
   void set_constants_mode(ConstantsMode m);            // default AsGiven
+  void set_time_step_rule(TimeStepRule r);             // TIMESTEP; default Asbal1995
   void set_binder_tension(bool on);                    // default off (ASBAL)
   // BOND: a binder bridge whose tension reaches strength × A_pap (stress × area) softens to nothing
   // over `softening` (length; 0: it breaks at once) and is then broken (docs/model.md §4.4). Needs
@@ -193,6 +194,14 @@ class Engine {
   long cycle(long n, const ServoTargets& targets = {}, const Progress& progress = {},
              long progress_every = 0);
   double time_step() const;                    // Δt = f·2·sqrt(m_min/k_max) (docs/model.md §6)
+  // The step's stiffness against every binder's: the fraction the step is of 2·sqrt(m_min/k_total)
+  // (k_total counting every binder's instantaneous stiffness), and whether that is past the safe
+  // limit of §6. All 0 while there is no step.
+  struct TimeStepCheck {
+    double dt = 0, k_max = 0, k_total = 0, fraction = 0, effective_fraction = 0, safe_fraction = 0;
+    bool unsafe = false;
+  };
+  TimeStepCheck time_step_check() const;
 
   void plot_save();                            // PLOT SAVE: reference for displacements, rotations
   void reset_rotations();                      // RESET

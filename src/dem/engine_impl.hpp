@@ -93,7 +93,11 @@ struct Engine::Impl {
 
   void prepare();                    // pair_constants.cpp: constants, Lmin table, lane_pair
   double dt() const;                 // time_step.cpp
-  double k_max() const;              // time_step.cpp: the stiffness of dt()'s rule (0: no NORMAL)
+  // time_step.cpp: the stiffness of dt()'s rule (0: no NORMAL); every_binder: as TIMESTEP TOTAL
+  double k_max(bool every_binder) const;
+  double k_max() const { return k_max(s.set.time_step_rule == TimeStepRule::Total); }
+  double min_mass() const;
+  Engine::TimeStepCheck time_step_check() const;
   void step(double dt, const ServoTargets& targets);  // engine.cpp: one cycle
   void update_neighbours();          // neighbours.cpp: the Verlet list, when it is due
   void contact_forces(double dt);    // forces.cpp: contacts, law, damping, sums to particles, stress

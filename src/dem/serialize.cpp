@@ -12,11 +12,13 @@ namespace asbal::dem {
 
 namespace {
 
-// Format 04: the contact history by named columns (ContactState's, then the law's own or the
+// Format 05: the contact history by named columns (ContactState's, then the law's own or the
 // built-in law's Prony branches), with the law's name and history version, the pairs' Prony
-// binders and the bonds (BOND). Formats 02 (fixed history, no names) and 03 (no Prony binders, no
-// bonds) are refused by name.
-constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '4'};
+// binders, the bonds (BOND) and the time-step rule (TIMESTEP). Format 04 (the same without the
+// rule) is read with the 1995 rule; formats 02 (fixed history, no names) and 03 (no Prony binders,
+// no bonds) are refused by name.
+constexpr char kMagic[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '5'};
+constexpr char kMagic04[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '4'};
 constexpr char kMagic02[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '2'};
 constexpr char kMagic03[8] = {'A', 'S', 'B', 'D', 'E', 'M', '0', '3'};
 
@@ -82,7 +84,7 @@ struct Reader {
 
 // One function lists the fields for both directions, so writer and reader cannot drift apart.
 template <class IO, class S, class F>
-void fields(IO& io, S& s, F&& item) {
+void fields(IO& io, S& s, F&& item, int format = 5) {
   auto& st = s.set;
   for (auto& z : st.sizes) {
     item(io, z.radius); item(io, z.density); item(io, z.hertz); item(io, z.shear_modulus); item(io, z.poisson);
@@ -101,6 +103,7 @@ void fields(IO& io, S& s, F&& item) {
   item(io, st.fraction); item(io, st.gravity); item(io, st.gain); item(io, st.edmax); item(io, st.servo_mode);
   item(io, st.two_d); item(io, st.integration); item(io, st.constants_mode); item(io, st.binder_tension);
   item(io, st.bond_strength); item(io, st.bond_softening);
+  if (format >= 5) item(io, st.time_step_rule);
   item(io, st.law_name); item(io, st.overlap_limit); item(io, st.capacity); item(io, st.nbox);
   item(io, s.cell); item(io, s.shear_step);
   for (auto& r : s.rate) item(io, r);
@@ -172,15 +175,19 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   if (std::memcmp(magic, kMagic02, sizeof magic) == 0)
     throw std::runtime_error(
         "engine state: format 02 (a fixed contact history without column names), written before this build; "
-        "it reads format 04 (named history columns, the law's name and version, as format 03 had them, the "
+        "it reads format 04 or 05 (named history columns, the law's name and version, as format 03 had them, the "
         "pairs' Prony binders and the bonds): write the state again");
   if (std::memcmp(magic, kMagic03, sizeof magic) == 0)
     throw std::runtime_error(
-        "engine state: format 03 (no Prony binders, no bonds), written before this build; it reads format 04 (the "
+        "engine state: format 03 (no Prony binders, no bonds), written before this build; it reads format 04 or 05 (the "
         "pairs' Prony binders and their branches in the history columns, the bonds): write the state again");
-  if (std::memcmp(magic, kMagic, sizeof magic) != 0)
+  const bool format04 = std::memcmp(magic, kMagic04, sizeof magic) == 0;
+  if (!format04 && std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("engine state: not an asbal engine state (bad magic or version)");
-  fields(r, s, [](Reader& io, auto& v) { io.get(v); });
+  fields(r, s, [](Reader& io, auto& v) { io.get(v); }, format04 ? 4 : 5);
+  if (s.set.time_step_rule != TimeStepRule::Asbal1995 && s.set.time_step_rule != TimeStepRule::Total)
+    throw std::runtime_error(fmt::format("engine state: time-step rule {} (expected 0 or 1)",
+                                         static_cast<int>(s.set.time_step_rule)));
   for (const auto& row : s.set.pairs)
     for (const SurfacePair& q : row)
       for (const PronyBinder* b : {&q.pn, &q.ps})

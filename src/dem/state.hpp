@@ -25,6 +25,9 @@ enum class ServoMode : int { Incremental = 0, Direct = 1 };
 // CONSTANTS AS-GIVEN: the deck's binder constants are the contact's; FILM: they are the binder's
 // moduli and viscosities, turned into a contact's through the film's area and thickness.
 enum class ConstantsMode : int { AsGiven = 0, FromBinderFilm = 1 };
+// TIMESTEP: which binders k_max counts (docs/model.md §6): the 1995 rule leaves out a Burgers
+// binder given AS-GIVEN; Total counts every binder's instantaneous stiffness.
+enum class TimeStepRule : int { Asbal1995 = 0, Total = 1 };
 
 // Burgers parameters of the binder in one direction, as the deck gives them (E1 λ1 E2 λ2).
 using Burgers = rheology::Burgers;
@@ -91,6 +94,7 @@ struct Settings {
   bool two_d = false;
   BinderIntegration integration = BinderIntegration::Exact;
   ConstantsMode constants_mode = ConstantsMode::AsGiven;
+  TimeStepRule time_step_rule = TimeStepRule::Asbal1995;
   bool binder_tension = false;
   double bond_strength = 0, bond_softening = 0;  // BOND (stress, length); 0: bonds do not break
   std::string law_name = "asbal";

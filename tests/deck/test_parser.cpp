@@ -45,7 +45,7 @@ const std::map<CommandId, std::string> kSample = {
     {CommandId::Paraview, "100"},         {CommandId::Series, "10"},
     {CommandId::Bmodel, "m.json 1 1 LN=1 LS=1"}, {CommandId::Isotherms, "s.csv MASTIC=2"},
     {CommandId::Cohlaw, "1E5 1 1 25 10"}, {CommandId::Expansion, "14.4E-6 25 DECIMALS=6"},
-    {CommandId::Temperature, "25 BINDER RADII"}, {CommandId::Bond, "1E5 0.01"},
+    {CommandId::Temperature, "25 BINDER RADII"}, {CommandId::Bond, "1E5 0.01"}, {CommandId::Timestep, "TOTAL"},
 };
 
 TEST(DeckLexer, FortranReals) {

@@ -324,6 +324,36 @@ TEST(ContactProny, TimeStepSeesTheInstantaneousStiffness) {
   EXPECT_NEAR(e.time_step(), f * 2 * std::sqrt(m / 1.0), 1e-15);
 }
 
+// TIMESTEP TOTAL counts a Burgers binder given AS-GIVEN too; the check gives the fraction the 1995
+// step is of the total stiffness's, f·sqrt(k_total/kn), unsafe past 0.5/sqrt(12) (docs/model.md §6).
+TEST(ContactProny, TotalRuleCountsEveryBinderAndTheCheckSaysTheFraction) {
+  const double m = 4.0 / 3 * std::numbers::pi, f = 0.05;
+  Engine e = pair_engine({}, {});
+  e.set_normal(1, 1, 1.0, {100, 10, 50, 20});  // E1 = 100 kn
+  e.set_shear(1, 1, 0.5, {400, 10, 50, 20});   // the shear binder the stiffest: 400 kn
+  const Engine::TimeStepCheck c = e.time_step_check();
+  EXPECT_NEAR(c.dt, f * 2 * std::sqrt(m / 1.0), 1e-15);
+  EXPECT_EQ(c.k_max, 1.0);
+  EXPECT_EQ(c.k_total, 400.0);
+  EXPECT_NEAR(c.effective_fraction, f * 20, 1e-15);
+  EXPECT_NEAR(c.safe_fraction, 0.5 / std::sqrt(12.0), 1e-15);
+  EXPECT_TRUE(c.unsafe);
+  e.set_time_step_rule(TimeStepRule::Total);
+  EXPECT_NEAR(e.time_step(), f * 2 * std::sqrt(m / 400.0), 1e-15);
+  EXPECT_NEAR(e.time_step_check().effective_fraction, f, 1e-15);
+  EXPECT_FALSE(e.time_step_check().unsafe);
+  // the rule is part of the state
+  Engine back = pair_engine({}, {});
+  back.deserialize(e.serialize());
+  EXPECT_EQ(back.time_step(), e.time_step());
+  e.set_time_step_rule(TimeStepRule::Asbal1995);
+  e.set_shear(1, 1, 0.5, {2, 10, 50, 20});  // E1 = 2 kn: f·sqrt(100) = 0.5 > 0.144, still unsafe
+  EXPECT_TRUE(e.time_step_check().unsafe);
+  e.set_normal(1, 1, 1.0, {4, 10, 50, 20});  // every binder within 4 kn: f·2 = 0.1, safe
+  e.set_shear(1, 1, 0.5, {4, 10, 50, 20});
+  EXPECT_FALSE(e.time_step_check().unsafe);
+}
+
 // With CONSTANTS FILM the strengths are the binder's moduli: the contact's are k·A_pap/Lmin
 // (normal) and k·A_pap/(3 Lmin) (shear), and the step response starts at δ Σ k_j A_pap/Lmin.
 TEST(ContactProny, FilmConstantsScaleByAreaOverLmin) {
