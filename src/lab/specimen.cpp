@@ -80,6 +80,7 @@ Specimen build_specimen(const MixDesign& mix, const SpecimenOptions& opt) {
   e.set_cohesion(1, 1, opt.cohesion, opt.binder_cohesion, rep.lmin_mm);
   e.set_damping(0.5, 0.25, true, false);
   e.set_fraction(opt.fraction);
+  e.set_time_step_rule(dem::TimeStepRule::Total);  // a new specimen: every binder sets the step (§6)
 
   // Compaction: the servo holds S0 = −p (velocity mode), the rate clipped to strain_per_cycle.
   const double dt = e.time_step();
