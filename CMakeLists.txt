@@ -16,13 +16,14 @@ else()
   set(_asbal_sanitize_default OFF)
 endif()
 option(ASBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" ${_asbal_sanitize_default})
-option(ASBAL_BENCHMARKS "Build the Google Benchmark programs" ON)
-# The Python module (python/): off under the sanitizers, whose runtime a Python process does not load.
+# The Python module (python/): off under the sanitizers, whose runtime a Python process does not load;
+# the benchmarks too (their figures come from the release build).
 if(ASBAL_SANITIZE)
   set(_asbal_python_default OFF)
 else()
   set(_asbal_python_default ON)
 endif()
+option(ASBAL_BENCHMARKS "Build the Google Benchmark programs" ${_asbal_python_default})
 option(ASBAL_PYTHON "Build the Python module asbal (pybind11) for Python3_EXECUTABLE" ${_asbal_python_default})
 
 include(cmake/Warnings.cmake)
