@@ -44,6 +44,7 @@ struct Interpreter::Session {
   bool stopped = false;
   bool progress_shown = false;
   bool time_step_warned = false;          // once a run (docs/model.md §6)
+  bool servo_warned = false;              // once a run: a servo pinned at its clip
   Clock::time_point last_progress{};
 
   Session(const Deck& d, RunOptions o) : deck(d), opt(std::move(o)) {}
@@ -214,6 +215,21 @@ void print_progress(S& s, long cycle_now, long deck_done) {
   s.progress_shown = true;
 }
 
+// A servo that sits at its clip does not hold its target: said once a run, after the CYCLE that
+// ends with a run of kPinnedCycles or more.
+constexpr long kPinnedCycles = 1000;
+void warn_pinned_servo(S& s, const Command& c) {
+  const dem::Engine::ServoClip clip = s.eng().servo_clip();
+  if (s.servo_warned || clip.cycles < kPinnedCycles) return;
+  s.servo_warned = true;
+  const std::string w = fmt::format(
+      "line {}: the servo has held the rate for {} at its clip (GAIN edmax {:g}) for the last {} cycles, so the "
+      "stress is {:g} from its target: the target is not held (raise edmax or the gain, or slow the test)",
+      c.line, clip.target, s.eng().settings().edmax, clip.cycles, clip.error);
+  s.log->line("warning: " + w);
+  if (!s.opt.quiet) std::fprintf(stderr, "asbal: warning: %s\n", w.c_str());
+}
+
 void do_cycle(S& s, const Command& c) {
   dem::Engine& e = s.eng();
   dem::ServoTargets t;
@@ -267,6 +283,7 @@ void do_cycle(S& s, const Command& c) {
     if (s.series_every > 0 && now % s.series_every == 0) s.csv_row(0);
     if (s.paraview_every > 0 && now % s.paraview_every == 0) s.snapshot();
   }
+  warn_pinned_servo(s, c);
   double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   s.log->line(fmt::format("{:>5}: {:<28} cycles {:>7} to {:>7}  {:8.3f} s  {:10.1f} cycles/s", c.line, c.source,
                           e.cycle_count() - n, e.cycle_count(), secs, secs > 0 ? static_cast<double>(n) / secs : 0.0));

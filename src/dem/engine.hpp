@@ -51,6 +51,15 @@ struct ServoTargets {
   bool any() const { return s0 || s11 || s22 || s33 || s1ms2; }
 };
 
+// A servo pinned at its clip: the consecutive cycles, up to the last one, in which a servo-controlled
+// rate was held at ±edmax (0: the last cycle's rates were within it), the target it was held for
+// ("S0", "S11", ...), and that target's stress error (target − stress) at the last cycle.
+struct ServoClipRun {
+  long cycles = 0;
+  const char* target = "";
+  double error = 0;
+};
+
 enum class ProbeComponent { E11, E22, E33, E12, E23, E31, E1M2, E2M3, E3M1 };
 
 // Everything a summary row (PRINT G I S, the CSV time series) needs, at the end of a cycle.
@@ -202,6 +211,8 @@ class Engine {
     bool unsafe = false;
   };
   TimeStepCheck time_step_check() const;
+  using ServoClip = ServoClipRun;
+  ServoClip servo_clip() const;  // (not part of the state: a RESTART starts it at 0)
 
   void plot_save();                            // PLOT SAVE: reference for displacements, rotations
   void reset_rotations();                      // RESET

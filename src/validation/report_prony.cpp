@@ -56,6 +56,17 @@ PronyFindings prony_findings(const Validation& v) {
   }
   line(fmt::format("\nProny peak q falling with temperature in every seed: {} (means {} kPa).\n",
                    f.falling_every_seed ? "yes" : "**no**", peaks));
+  line("**What these peaks are.** The specimen enters the test carrying the compaction's residual stress "
+       "(about 270 kPa, §6). The lateral servo releases it within about 50 cycles (`GAIN 5E-8 1E-1`); the "
+       "bridges formed under that stress take the aggregate contacts' rebound in tension and most reach their "
+       "strength within those cycles, so q peaks during the release, at a few hundredths of a per cent of axial "
+       "strain (the table), and the specimen then comes apart (coordination near 0 at the end). The peaks are "
+       "that transient, not a strength of the bonded skeleton; they follow the binder's stiffness at the "
+       "release's time scale, hence the trends. With the other decks' `GAIN 5E-8 3E-3` the servo sat at its clip "
+       "through the whole test and the lateral stress stayed about 90 kPa from zero (the run's warning, "
+       "docs/deck.md `CYCLE`, now says so), which is what the earlier report's larger peaks measured. A bonded "
+       "specimen that survives an unconfined test needs a residual stress near the dissertation's (about 25 kPa) "
+       "or a stronger bond.\n");
   line("Rate: the same specimens at 1e-3 and 1e-2 /s over the same strain.\n");
   line("| T (°C) | peak q at 1e-3 /s (kPa) | peak q at 1e-2 /s (kPa) | by seed, 1e-3 → 1e-2 /s (kPa) | higher at the higher rate in every seed |");
   line("|---|---|---|---|---|");
