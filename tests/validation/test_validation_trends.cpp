@@ -90,9 +90,9 @@ TEST(ValidationTrends, QuickRunsShowTheDissertationsTrends) {
   ASSERT_EQ(nb.size(), 1u);
   EXPECT_GT(coordination_after_1pct(*wb[0]), coordination_after_1pct(*nb[0]));
 
-  // The Prony binder with BOND and FILM: the unconfined peak falls with temperature (measured in the
-  // full runs 247 > 160 > 127 > 114 kPa, seed 1995) and rises with the strain rate at every temperature
-  // (seed 1995, 1e-3 → 1e-2 /s: 247 → 2473, 160 → 1098, 127 → 505, 114 → 237 kPa).
+  // The Prony binder with BOND and FILM: the unconfined peak (the transient of the residual stress's
+  // release, docs/validation.md §5) falls with temperature (full runs, seed 1995: 131, 118, 114, 114 kPa)
+  // and rises with the strain rate at every temperature (1e-3 → 1e-2 /s: 131 → 179 … 114 → 132 kPa).
   auto prony = [&](double T, double rate) {
     const auto r = v.select([&](const RunSpec& s) { return s.group == Group::Prony && s.T_C == T && s.rate == rate; });
     EXPECT_EQ(r.size(), 1u) << T << " C, " << rate << " /s";
