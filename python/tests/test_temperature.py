@@ -53,43 +53,38 @@ def test_cohesion_and_expansion_laws():
         tp.CohesionLaw(1e5, 25.0, 0.1)
 
 
-def test_set_burgers_on_an_engine_runs_as_the_deck(tmp_path):
-    deck = ("START 40 40 40 8 20 0\nt\nRAD 5 1\nGEN 12 1 1\nNO 2E8 1 1 2E6 2E5 2E4 2E2\nSH 1E8 1 1 2E6 2E5 2E4 2E2\n"
+def _twelve_spheres(binder):
+    """A 12-sphere deck's set-up with Burgers constants `binder` (E1 L1 E2 L2), as deck text and as an Engine."""
+    b = " ".join(f"{v:G}" for v in binder)
+    deck = (f"START 40 40 40 8 20 0\nt\nRAD 5 1\nGEN 12 1 1\nNO 2E8 1 1 {b}\nSH 1E8 1 1 {b}\n"
             "FRIC 0.5 1 1 0\nCOHE 0 1 1 1E5 0.4\nDAMP .5 .25 0 0\nDENS 1000 1\nFRAC 0.05\nGRID -2E-2 -2E-2 -2E-2 0 0 0\n")
-    from_deck = asbal.run_deck_text(deck + f"ISOTHERMS {SWEEP} 1 1 LN=1 LS=1\nTEMPERATURE 15\nC 200\n",
-                                    out=tmp_path)
     e = asbal.Engine(40, 40, 40, 8, 20)
     e.radius(5, 1)
     e.generate(12, 1, 1)
-    e.normal(2e8, 1, 1, 2e6, 2e5, 2e4, 2e2)
-    e.shear(1e8, 1, 1, 2e6, 2e5, 2e4, 2e2)
+    e.normal(2e8, 1, 1, *binder)
+    e.shear(1e8, 1, 1, *binder)
     e.friction(0.5, 1, 1, 0)
     e.cohesion(0, 1, 1, 1e5, 0.4)
     e.damping(0.5, 0.25, 0, 0)
     e.density(1000, 1)
     e.fraction(0.05)
     e.grid(-2e-2, -2e-2, -2e-2, 0, 0, 0)
+    return deck, e
+
+
+def test_set_burgers_on_an_engine_runs_as_the_deck(tmp_path):
+    deck, e = _twelve_spheres((2e6, 2e5, 2e4, 2e2))
+    from_deck = asbal.run_deck_text(deck + f"ISOTHERMS {SWEEP} 1 1 LN=1 LS=1\nTEMPERATURE 15\nC 200\n",
+                                    out=tmp_path)
     tp.set_burgers(e, 2e8, 1e8, 1, 1, tp.Binder.isotherms(SWEEP), 15.0)
     e.cycle(200)
     assert e.measure()["s0"] == from_deck.final["s0"]
 
 
 def test_set_prony_on_an_engine_runs_as_the_deck(tmp_path):
-    deck = ("START 40 40 40 8 20 0\nt\nRAD 5 1\nGEN 12 1 1\nNO 2E8 1 1 0 0 0 0\nSH 1E8 1 1 0 0 0 0\n"
-            "FRIC 0.5 1 1 0\nCOHE 0 1 1 1E5 0.4\nDAMP .5 .25 0 0\nDENS 1000 1\nFRAC 0.05\nGRID -2E-2 -2E-2 -2E-2 0 0 0\n")
+    deck, e = _twelve_spheres((0, 0, 0, 0))
     from_deck = asbal.run_deck_text(deck + f"BMODEL {MODEL} 1 1 LN=1E-3 LS=5E-4\nTEMPERATURE 15\nC 200\n",
                                     out=tmp_path)
-    e = asbal.Engine(40, 40, 40, 8, 20)
-    e.radius(5, 1)
-    e.generate(12, 1, 1)
-    e.normal(2e8, 1, 1, 0, 0, 0, 0)
-    e.shear(1e8, 1, 1, 0, 0, 0, 0)
-    e.friction(0.5, 1, 1, 0)
-    e.cohesion(0, 1, 1, 1e5, 0.4)
-    e.damping(0.5, 0.25, 0, 0)
-    e.density(1000, 1)
-    e.fraction(0.05)
-    e.grid(-2e-2, -2e-2, -2e-2, 0, 0, 0)
     tp.set_prony(e, 1, 1, tp.Binder.model(MODEL), 15.0, ln=1e-3, ls=5e-4)
     e.cycle(200)
     m = e.measure()
