@@ -27,7 +27,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/elastic_lanes.cpp ${
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 asbal_component(deck asbal_dem asbal_plot nlohmann_json::nlohmann_json)
 asbal_component(validation asbal_deck asbal_rheology asbal_plot)
-asbal_component(lab asbal_dem nlohmann_json::nlohmann_json)
+asbal_component(lab asbal_dem asbal_deck nlohmann_json::nlohmann_json)
 asbal_component(freq asbal_dem asbal_cholmod)
 
 add_library(asbal STATIC)

@@ -1,7 +1,6 @@
 // asbal lab master-curve: |E*| and phase angle over temperatures and frequencies in the frequency
 // domain (src/freq/frequency_test.hpp), the sigmoid fit and the Hirsch curve (src/lab/master_curve.hpp).
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include <fmt/core.h>
@@ -13,6 +12,7 @@
 #include "deck/state_file.hpp"
 #include "freq/frequency_test.hpp"
 #include "lab/master_curve.hpp"
+#include "lab/test_setup.hpp"
 #include "plot/figure.hpp"
 #include "rheology/binder_model.hpp"
 
@@ -25,17 +25,6 @@ struct McArgs {
   ShiftLawOptions shift;
   bool tension = true;
 };
-
-// VMA and VFA (%) from the specimen's summary (NAME.json beside NAME.sav), when there is one.
-bool volumetrics(const std::string& sav, double& vma, double& vfa) {
-  const auto js = std::filesystem::path(sav).replace_extension(".json");
-  std::ifstream in(js);
-  if (!in) return false;
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("specimen")) return false;
-  vma = j["specimen"].value("VMA_pct", 0.0), vfa = j["specimen"].value("VFA_pct", 0.0);
-  return vma > 0 && vfa > 0;
-}
 
 bool covers(const rheology::ShiftLaw& law, const std::vector<double>& temperatures_C, double Tref_C) {
   try {
@@ -112,7 +101,7 @@ void run_mc(McArgs& a) {
   // Hirsch from the binder model's |G*| = |E*|/3 and the specimen's VMA, VFA
   double vma = 0, vfa = 0;
   std::vector<double> hx, hy;
-  if (have_model && volumetrics(a.specimen, vma, vfa)) {
+  if (have_model && lab::specimen_volumetrics(a.specimen, vma, vfa)) {
     nlohmann::ordered_json h = nlohmann::ordered_json::array();
     for (const auto& p : r.points) {
       if (!covers(model.shift, {p.T_C}, model.reference_C)) continue;  // outside its law
