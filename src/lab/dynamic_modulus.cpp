@@ -25,55 +25,85 @@ Sinusoid fit_sinusoid(const std::vector<double>& t, const std::vector<double>& y
   return {x(2), x(3), x(0), x(1)};
 }
 
+QuasiStaticStep quasi_static_step(const dem::Engine& e, double frequency_Hz, int steps_per_period, double step_fraction) {
+  if (!(frequency_Hz > 0 && std::isfinite(frequency_Hz)))
+    throw std::invalid_argument(fmt::format("--frequency {:g} Hz: expected a positive frequency", frequency_Hz));
+  if (!(step_fraction > 0 && step_fraction <= 0.3))
+    throw std::invalid_argument(fmt::format("--step-fraction {:g}: expected (0, 0.3] of the critical step", step_fraction));
+  const double dt = 1 / (frequency_Hz * steps_per_period);
+  const double dt_e = e.time_step() * step_fraction / e.settings().fraction;  // at step_fraction, the densities as they are
+  if (!(dt_e > 0 && std::isfinite(dt_e)))
+    throw std::invalid_argument("the specimen has no time step (no stiffness): cannot choose the density");
+  return {dt, (dt / dt_e) * (dt / dt_e)};
+}
+
+namespace {
+// Densities, FRACTION and damping as they were, put back when the test ends (or throws).
+struct Restore {
+  dem::Engine& e;
+  dem::Settings s;
+  explicit Restore(dem::Engine& eng) : e(eng), s(eng.settings()) {}
+  ~Restore() {
+    for (int t = 1; t <= dem::kTypes; ++t)
+      if (s.sizes[static_cast<std::size_t>(t - 1)].radius > 0) e.set_density(t, s.sizes[static_cast<std::size_t>(t - 1)].density);
+    e.set_fraction(s.fraction);
+    e.set_damping(s.damp_frac, s.damp_freq, s.damp_mass, s.damp_stiff);
+    e.set_grid(0, 0, 0, 0, 0, 0);
+  }
+};
+}  // namespace
+
 DynamicModulusResult dynamic_modulus(dem::Engine& e, const DynamicModulusOptions& o) {
   if (!(o.frequency_Hz > 0 && std::isfinite(o.frequency_Hz)))
-    throw std::invalid_argument(fmt::format("frequency {} Hz: expected a positive frequency", o.frequency_Hz));
+    throw std::invalid_argument(fmt::format("--frequency {:g} Hz: expected a positive frequency", o.frequency_Hz));
   if (!(o.strain_amplitude > 0 && o.strain_amplitude < 0.01))
-    throw std::invalid_argument(fmt::format("strain amplitude {}: expected a value in (0, 0.01)", o.strain_amplitude));
+    throw std::invalid_argument(fmt::format("--amplitude {:g}: expected a strain amplitude in (0, 0.01)", o.strain_amplitude));
   if (o.cycles < 1 || o.cycles > 10000 || o.fit_cycles < 1 || o.fit_cycles > o.cycles)
-    throw std::invalid_argument(fmt::format("cycles {} (fitting the last {}): expected 1 <= fitted <= cycles <= 10000",
+    throw std::invalid_argument(fmt::format("--cycles {} (--fit-cycles {}): expected 1 <= fitted <= cycles <= 10000",
                                             o.cycles, o.fit_cycles));
   if (o.steps_per_period < 20 || o.steps_per_period > 100000)
-    throw std::invalid_argument(fmt::format("steps per period {}: expected 20 to 100000", o.steps_per_period));
+    throw std::invalid_argument(fmt::format("--steps-per-period {}: expected 20 to 100000", o.steps_per_period));
+  if (!(o.density_factor > 0 && o.density_factor <= 1e6))
+    throw std::invalid_argument(fmt::format("density factor {:g}: expected (0, 1e6]", o.density_factor));
 
   const double omega = 2 * std::numbers::pi * o.frequency_Hz;
-  const double period = 1 / o.frequency_Hz;
-  // The time step: the engine's, lowered (by its FRACTION) to fit steps_per_period in a period, and then
-  // exactly a period's divisor so that the fitted cycles are whole.
-  const double dt0 = e.time_step();
-  const long steps_per_period = std::max<long>(o.steps_per_period, static_cast<long>(std::ceil(period / dt0)));
-  const double fraction = e.settings().fraction;
-  e.set_fraction(fraction * (period / static_cast<double>(steps_per_period)) / dt0);
+  const Restore restore(e);
+  const QuasiStaticStep q = quasi_static_step(e, o.frequency_Hz, o.steps_per_period, o.step_fraction);
   DynamicModulusResult r;
+  r.density_factor = q.density_factor * o.density_factor;
+  for (int t = 1; t <= dem::kTypes; ++t) {
+    const auto& st = restore.s.sizes[static_cast<std::size_t>(t - 1)];
+    if (st.radius > 0) e.set_density(t, st.density * r.density_factor);
+  }
+  // The step at the heavier density is longer by sqrt(density_factor): the FRACTION brings it to Δt.
+  e.set_fraction(restore.s.fraction * q.dt / e.time_step());
+  if (o.damping >= 0) e.set_damping(o.damping, o.frequency_Hz, true, false);
   r.dt = e.time_step();
   e.zero_strains();
-  if (o.servo_gain > 0) {
-    e.set_servo_mode(dem::ServoMode::Direct);
-    e.set_gain(o.servo_gain, 10 * o.strain_amplitude * omega);
-  }
-  dem::ServoTargets lateral;
-  if (o.lateral_servo) lateral.s11 = -o.confinement_Pa, lateral.s22 = -o.confinement_Pa;
+  const long steps_per_period = o.steps_per_period;
+  LateralServo servo({-o.confinement_Pa, o.servo_kp, o.servo_ki},
+                     o.lateral_servo ? lateral_stiffness(e, 0.1 * o.strain_amplitude) : 1.0);
+  r.lateral_stiffness_Pa = o.lateral_servo ? servo.stiffness() : 0;
   const long n = steps_per_period * o.cycles;
   r.steps = n;
-  double t = 0;
+  r.trace.reserve(static_cast<std::size_t>(n));
   double lateral_sq = 0;
   long lateral_n = 0;
+  auto before = e.measure();
   for (long k = 0; k < n; ++k) {
-    const auto before = e.measure();
-    const double dt = r.dt;
-    const double eps_next = o.strain_amplitude * std::sin(omega * (t + dt));
-    e.set_grid(before.ed11, before.ed22, (eps_next - before.e33) / dt, 0, 0, 0);
-    e.cycle(1, lateral);
+    const double t = static_cast<double>(k) * r.dt;
+    const double eps_next = o.strain_amplitude * std::sin(omega * (t + r.dt));
+    const auto lat = o.lateral_servo ? servo.rates(before, r.dt) : std::pair<double, double>{0, 0};
+    e.set_grid(lat.first, lat.second, (eps_next - before.e33) / r.dt, 0, 0, 0);
+    e.cycle(1);
     const auto m = e.measure();
     r.trace.push_back({t, before.e33, m.s33, m.s11, m.s22});
     if (k >= n - steps_per_period * o.fit_cycles) {
       lateral_sq += (m.s11 + o.confinement_Pa) * (m.s11 + o.confinement_Pa) + (m.s22 + o.confinement_Pa) * (m.s22 + o.confinement_Pa);
       lateral_n += 2;
     }
-    t += dt;
+    before = m;
   }
-  e.set_grid(0, 0, 0, 0, 0, 0);
-  e.set_fraction(fraction);
   std::vector<double> ts, es, ss;
   for (std::size_t i = r.trace.size() - static_cast<std::size_t>(steps_per_period * o.fit_cycles); i < r.trace.size(); ++i)
     ts.push_back(r.trace[i].t), es.push_back(r.trace[i].e33), ss.push_back(r.trace[i].s33);
