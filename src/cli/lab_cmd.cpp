@@ -165,7 +165,7 @@ void run_dm(DmArgs& a) {
                            {"binder_model", b ? b->file : ""}, {"mastic", a.binder.mastic},
                            {"strain_amplitude", t.strain_amplitude}, {"confinement_Pa", t.confinement_Pa},
                            {"steps_per_period", t.steps_per_period}, {"step_fraction", t.step_fraction}, {"damping", t.damping},
-                           {"binder_tension", a.tension}, {"threads", a.threads}, {"seconds", res.seconds},
+                           {"binder_tension", a.tension}, {"threads", a.threads}, {"seconds", res.seconds}, {"steps", res.steps},
                            {"inertia_checks", checks}, {"points", rows}};
   const Curves c = analyse(a, res, b.get(), j);
   j["units"] = {{"temperature_C", "C"}, {"frequency_Hz", "Hz"}, {"E_star_Pa", "Pa"}, {"phase_deg", "degrees (strain lags stress)"},
@@ -176,7 +176,8 @@ void run_dm(DmArgs& a) {
   write_file_atomic(base + ".json", j.dump(2) + "\n");
   write_file_atomic(base + ".units.json", j["units"].dump(2) + "\n");
   figures(base, res, c, b != nullptr);
-  fmt::print("{} points in {:.1f} s wall\n", res.points.size(), res.seconds);
+  fmt::print("{} points, {} time steps (the inertia checks' included) in {:.1f} s wall: {:.1f} steps/s\n",
+             res.points.size(), res.steps, res.seconds, static_cast<double>(res.steps) / res.seconds);
   fmt::print("wrote {0}.csv, .json, .units.json, .png, .svg, {0}_isotherms.png, .svg\n", base);
 }
 }  // namespace
@@ -195,12 +196,14 @@ void add_lab_command(CLI::App& app) {
                  "Prony binder model (JSON, asbal rheology binder-model) setting the binder at each temperature; "
                  "without it one pass over the frequencies with the specimen's binder as saved")
       ->check(CLI::ExistingFile);
-  dm->add_option("-T,--temperature,--temperatures", o.temperatures_C, "temperatures (C), with --binder-model")
+  dm->add_option("-T,--temperature,--temperatures", o.temperatures_C, "temperatures (C, a comma list), with --binder-model")
+      ->delimiter(',')
       ->capture_default_str();
   dm->add_option("--mastic", a->binder.mastic, "binder moduli x this (the stiffening by the fines)")->capture_default_str();
   dm->add_option("--Tref", a->Tref_C, "reference temperature (C) of the sigmoid's shifts (one of the temperatures)")
       ->capture_default_str();
-  dm->add_option("-f,--frequency", o.frequencies_Hz, "frequencies (Hz), run in the order given")->capture_default_str();
+  dm->add_option("-f,--frequency", o.frequencies_Hz, "frequencies (Hz, a comma list), run in the order given")
+      ->delimiter(',')->capture_default_str();
   dm->add_option("--cycles", o.cycles, "loading cycles at each frequency (0: T 342's 200, 200, 100, 20, 15, 15)")
       ->check(CLI::Range(0, 10000));
   dm->add_option("--fit-cycles", o.test.fit_cycles, "the last cycles fitted")->check(CLI::Range(1, 10000))->capture_default_str();

@@ -42,6 +42,7 @@ ScheduleResult run_schedule(const dem::Engine& specimen, const deck::Temperature
       c.density_factor *= 2;
       const auto r2 = dynamic_modulus(e, c);
       e.restore(saved);
+      res.steps += r1.steps + r2.steps;
       res.checks.push_back({T, c.frequency_Hz, r1.E_star_Pa, r2.E_star_Pa, r1.phase_deg, r2.phase_deg});
       if (progress) progress(nullptr, &res.checks.back());
     }
@@ -51,6 +52,7 @@ ScheduleResult run_schedule(const dem::Engine& specimen, const deck::Temperature
       c.cycles = o.cycles ? o.cycles : t342_cycles(f);
       c.fit_cycles = std::min(c.fit_cycles, c.cycles);
       SchedulePoint p{T, f, c.cycles, log_a, dynamic_modulus(e, c)};
+      res.steps += p.r.steps;
       p.r.trace.clear();
       p.r.trace.shrink_to_fit();
       res.points.push_back(std::move(p));

@@ -47,6 +47,7 @@ struct ScheduleResult {
   std::vector<SchedulePoint> points;
   std::vector<InertiaCheck> checks;
   double seconds = 0;             // wall time of the whole schedule
+  long steps = 0;                 // time steps of every test, the inertia checks' included
 };
 
 using ScheduleProgress = std::function<void(const SchedulePoint*, const InertiaCheck*)>;

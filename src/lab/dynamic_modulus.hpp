@@ -23,7 +23,7 @@ struct DynamicModulusOptions {
   // The quasi-static rule (quasi_static_step): every density × density_factor × the rule's factor.
   // The inertia check runs the same test at density_factor 2.
   double density_factor = 1;
-  double step_fraction = 0.2;       // the rule's Δt as a fraction of the critical step (quasi_static_step)
+  double step_fraction = 0.25;      // the rule's Δt as a fraction of the critical step (quasi_static_step)
   // Mass-proportional damping at this fraction of critical at the loading frequency (< 0: the
   // specimen's damping as saved). None: the binder dissipates.
   double damping = 0;
@@ -32,7 +32,7 @@ struct DynamicModulusOptions {
 // The quasi-static rule: Δt = 1/(N f) exactly, and every size type's density scaled so that Δt is
 // `step_fraction` of the critical step 2 sqrt(m_min/k_max) (docs/model.md §6): the lightest mass the
 // explicit step allows. The loading frequency is then the same fraction π/(N·step_fraction) of the
-// stiffest particle's frequency sqrt(k_max/m_min) at every f (0.079 at 200 steps and 0.2), and the
+// stiffest particle's frequency sqrt(k_max/m_min) at every f (0.063 at 200 steps and 0.25), and the
 // cost a period is N steps whatever f: T 342's 550 cycles are 550 N steps a temperature. Whether that
 // is quasi-static enough is what the inertia check measures (docs/lab.md §3).
 struct QuasiStaticStep {
