@@ -131,9 +131,9 @@ void run_dm(DmArgs& a) {
   if (b) fmt::print("binder {} ({}), mastic x {:g}\n", b->file, b->model.shift.describe(), b->mastic);
   const auto res = lab::run_schedule(e, b.get(), a.sched, [](const lab::SchedulePoint* p, const lab::InertiaCheck* c) {
     if (c)
-      fmt::print("inertia check {:g} C {:g} Hz: |E*| {} at the density factor, {} at twice it: change {:+.3f} % "
-                 "(phase {:.2f} / {:.2f} deg)\n",
-                 c->T_C, c->f_Hz, sci(c->E1_Pa, 5), sci(c->E2_Pa, 5), 100 * c->change(), c->phase1_deg, c->phase2_deg);
+      fmt::print("inertia check {:g} C {:g} Hz, {} steps a period: |E*| {} at the density factor, {} at twice it: "
+                 "change {:+.3f} % (phase {:.2f} / {:.2f} deg)\n",
+                 c->T_C, c->f_Hz, c->steps_per_period, sci(c->E1_Pa, 5), sci(c->E2_Pa, 5), 100 * c->change(), c->phase1_deg, c->phase2_deg);
     if (p)
       fmt::print("{:>6g} C {:>6g} Hz  |E*| {:>10}  phase {:>6.2f} deg  lateral rms {:.3g} Pa ({:.2f} % of the axial)  "
                  "{} cycles, dt {:.3g} s, density x {:.3g}\n",
@@ -158,7 +158,7 @@ void run_dm(DmArgs& a) {
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   for (const auto& c : res.checks)
     checks.push_back({{"temperature_C", std::isfinite(c.T_C) ? nlohmann::ordered_json(c.T_C) : nlohmann::ordered_json()},
-                      {"frequency_Hz", c.f_Hz}, {"E_star_Pa", c.E1_Pa}, {"E_star_Pa_density_x2", c.E2_Pa},
+                      {"frequency_Hz", c.f_Hz}, {"steps_per_period", c.steps_per_period}, {"E_star_Pa", c.E1_Pa}, {"E_star_Pa_density_x2", c.E2_Pa},
                       {"change", c.change()}, {"phase_deg", c.phase1_deg}, {"phase_deg_density_x2", c.phase2_deg}});
   const auto& t = a.sched.test;
   nlohmann::ordered_json j{{"specimen", a.specimen}, {"test", "dynamic modulus (AASHTO T 342 protocol, time domain)"},
@@ -224,6 +224,11 @@ void add_lab_command(CLI::App& app) {
       ->capture_default_str();
   dm->add_option("--density-factor", o.test.density_factor,
                  "every density x this on top of the quasi-static rule's (the inertia check doubles it)")
+      ->capture_default_str();
+  dm->add_option("--inertia-tolerance", o.inertia_tolerance,
+                 "largest change of |E*| the check accepts; beyond it the temperature's steps per period double")
+      ->capture_default_str();
+  dm->add_option("--max-doublings", o.max_doublings, "doublings of the steps per period the check may make (0-4)")
       ->capture_default_str();
   dm->add_option("--inertia-check-cycles", o.inertia_check_cycles,
                  "cycles of each of the two runs of the inertia check at the first frequency of each temperature (0: none)")

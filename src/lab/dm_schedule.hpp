@@ -2,7 +2,8 @@
 // highest down with the standard's cycle counts, on one specimen; the binder set at each temperature
 // from a binder model (lab/test_setup.hpp), the test state carried from one frequency to the next.
 // Before the first frequency of a temperature the inertia check: the same test at the density
-// factor and at twice it, from the same state, and the change of |E*|.
+// factor and at twice it, from the same state, and the change of |E*|; where it exceeds the
+// tolerance the temperature's steps per period double and the check runs again.
 #pragma once
 
 #include <functional>
@@ -26,6 +27,10 @@ struct ScheduleOptions {
   int cycles = 0;                 // 0: t342_cycles at each frequency
   DynamicModulusOptions test;     // amplitude, steps per period, servo, damping (frequency, cycles set here)
   int inertia_check_cycles = 10;  // 0: no check; else both runs of the check have so many cycles
+  // A check whose |E*| changes by more than this doubles the temperature's steps per period (the
+  // masses a quarter) and runs again, at most max_doublings times.
+  double inertia_tolerance = 0.01;
+  int max_doublings = 2;
 };
 
 struct SchedulePoint {
@@ -38,6 +43,7 @@ struct SchedulePoint {
 
 struct InertiaCheck {
   double T_C = 0, f_Hz = 0;
+  int steps_per_period = 0;
   double E1_Pa = 0, E2_Pa = 0;    // |E*| at the density factor and at twice it
   double phase1_deg = 0, phase2_deg = 0;
   double change() const { return E2_Pa / E1_Pa - 1; }

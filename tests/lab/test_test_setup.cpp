@@ -99,6 +99,13 @@ TEST(TestSetup, TheInertiaCheckOnALatticeFindsNoInertia) {
   EXPECT_LT(std::abs(r.checks[0].change()), 1e-6);
   EXPECT_EQ(r.points[0].cycles, 3);
   EXPECT_DOUBLE_EQ(r.points[1].r.dt, 1 / 200.0);
+  // a check above the tolerance doubles the steps per period, at most max_doublings times
+  auto strict = o;
+  strict.inertia_tolerance = 1e-300, strict.max_doublings = 2, strict.frequencies_Hz = {1};
+  const auto s = lab::run_schedule(lattice(), nullptr, strict);
+  ASSERT_EQ(s.checks.size(), 3u);
+  EXPECT_EQ(s.checks[2].steps_per_period, 800);
+  EXPECT_DOUBLE_EQ(s.points[0].r.dt, 1 / 800.0);
   EXPECT_NE(error_of([&] {
               auto p = o;
               p.frequencies_Hz = {-1};
