@@ -1,6 +1,7 @@
 // `asbal lab dynamic-modulus` with a binder model on a small specimen: the schedule's CSV (the
 // master-curve command's columns first), the inertia check in its JSON; bad input refused naming the
 // option before anything is written.
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -41,7 +42,17 @@ TEST(LabDynamicModulusCli, TwoTemperaturesWithTheInertiaCheckAndBadInput) {
   EXPECT_THAT(csv, HasSubstr("temperature_C,frequency_Hz,E_star_Pa,phase_deg,"));
   const auto j = nlohmann::json::parse(slurp(d / "dynamic_modulus.json"));
   ASSERT_EQ(j["points"].size(), 2u);
-  ASSERT_EQ(j["inertia_checks"].size(), 2u);
+  // one check a temperature, more where a check above 1 % doubled the steps a period (at most 2 times)
+  const auto& checks = j["inertia_checks"];
+  ASSERT_GE(checks.size(), 2u);
+  ASSERT_LE(checks.size(), 6u);
+  EXPECT_EQ(checks.front()["temperature_C"].get<double>(), 4.4);
+  EXPECT_EQ(checks.back()["temperature_C"].get<double>(), 37.8);
+  for (std::size_t i = 1; i < checks.size(); ++i)
+    if (checks[i]["temperature_C"] == checks[i - 1]["temperature_C"]) {
+      EXPECT_GT(std::abs(checks[i - 1]["change"].get<double>()), 0.01);
+      EXPECT_EQ(checks[i]["steps_per_period"].get<int>(), 2 * checks[i - 1]["steps_per_period"].get<int>());
+    }
   // the binder softens with temperature: so does the mix
   EXPECT_GT(j["points"][0]["E_star_Pa"].get<double>(), j["points"][1]["E_star_Pa"].get<double>());
   EXPECT_LT(j["points"][0]["lateral_rms_Pa"].get<double>(), 0.02 * j["points"][0]["stress_amplitude_Pa"].get<double>());
