@@ -21,7 +21,7 @@ struct DynamicModulusOptions {
   bool lateral_servo = true;        // hold the lateral stresses (else the lateral rates stay zero)
   double servo_kp = 0.3, servo_ki = 0.1;  // the lateral servo's gains (LateralServo)
   // The quasi-static rule (quasi_static_step): every density × density_factor × the rule's factor.
-  // The inertia check runs the same test at density_factor 2.
+  // The inertia check runs the same test at twice it.
   double density_factor = 1;
   double step_fraction = 0.25;      // the rule's Δt as a fraction of the critical step (quasi_static_step)
   // Mass-proportional damping at this fraction of critical at the loading frequency (< 0: the

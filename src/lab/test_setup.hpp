@@ -1,4 +1,4 @@
-// What every test on a saved specimen sets up before it loads it (dynamic modulus, flow number): the
+// What every test on a saved specimen sets up before it runs (dynamic modulus, flow number): the
 // specimen read from its state file, the binder of every binder pair set from a binder model at a
 // temperature (CONSTANTS FILM, the model's Prony series at T: deck/temperature's computation), and a
 // lateral servo that holds s11 and s22 at a target while the axial strain is driven.
