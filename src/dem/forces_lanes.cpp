@@ -7,7 +7,6 @@
 #include <climits>
 #include <cmath>
 #include <optional>
-#include <type_traits>
 
 #include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
@@ -15,6 +14,25 @@
 #include "dem/pair_kinematics.hpp"
 
 namespace asbal::dem {
+
+namespace {
+
+// A run's forces and moments to the particles' sums, in pair order: a function of its own, so that
+// the loop's code does not change with the law's set-up and redo around it. A pair out of range has
+// forces and moments of exactly zero (no aggregate, binder or damping force): its sums change
+// nothing, and skipping it would cost a branch the processor cannot guess.
+template <bool Stress>
+[[gnu::noinline]] void sum_lanes(PairSums& to, bool own, const int* pa, const int* pb, int n,
+                                 const ElasticLaneOutput& out) {
+  PairSums sums = to;  // (a local: its sums stay in registers)
+  for (int i = 0; i < n; ++i)
+    sums.add<Stress>(own, pa[i], pb[i], out.fb[0][i], out.fb[1][i], out.fb[2][i], out.ta[0][i], out.ta[1][i],
+                     out.ta[2][i], out.tb[0][i], out.tb[1][i], out.tb[2][i], out.ra[i] + out.rb[i], out.n[0][i],
+                     out.n[1][i], out.n[2][i]);
+  to = sums;
+}
+
+}  // namespace
 
 void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad) {
   PairSums sums(s.p, store, rows, deferred);
@@ -141,18 +159,10 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
       for (int i = 0; i < n; ++i)
         if ((flag[k0 + i] & kTypeMask) == static_cast<int>(ContactType::TypeI))
           st.damping[k0 + i] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
-    // A pair out of range has forces and moments of exactly zero (no aggregate, binder or damping
-    // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
-    const auto sum_run = [&](auto stress) {
-      for (int i = 0; i < n; ++i)
-        sums.add<stress()>(all_own, pa[k0 + i], pb[k0 + i], out.fb[0][i], out.fb[1][i], out.fb[2][i], out.ta[0][i],
-                           out.ta[1][i], out.ta[2][i], out.tb[0][i], out.tb[1][i], out.tb[2][i], out.ra[i] + out.rb[i],
-                           out.n[0][i], out.n[1][i], out.n[2][i]);
-    };
     if (stress_due)
-      sum_run(std::true_type{});
+      sum_lanes<true>(sums, all_own, pa + k0, pb + k0, n, out);
     else
-      sum_run(std::false_type{});
+      sum_lanes<false>(sums, all_own, pa + k0, pb + k0, n, out);
   }
   rows = sums.rows();
 }

@@ -50,10 +50,11 @@ class PairSums {
       stress(fbx, fby, fbz, rsum, nx, ny, nz);
     }
     // a's sum: its contributions as b came first (from pairs of lower a), then its own in order
-    const long ia = 3L * a;
     if (own || tp_->begun_here(a, bfirst_)) {
-      force_[ia] -= fbx, force_[ia + 1] -= fby, force_[ia + 2] -= fbz;
-      torque_[ia] += tax, torque_[ia + 1] += tay, torque_[ia + 2] += taz;
+      double* f = force_ + 3L * a;
+      double* m = torque_ + 3L * a;
+      f[0] -= fbx, f[1] -= fby, f[2] -= fbz;
+      m[0] += tax, m[1] += tay, m[2] += taz;
     } else {
       later_->push(t_, {a, -Vec3(fbx, fby, fbz), Vec3(tax, tay, taz)});
     }
@@ -109,10 +110,11 @@ class PairSums {
     s6_ += fbz * ax, s7_ += fbz * ay, s8_ += fbz * az;
   }
   void to_b(bool own, int b, double fbx, double fby, double fbz, double tbx, double tby, double tbz) {
-    const long ib = 3L * b;
     if (own || tp_->lo == 0 || tp_->begun_here(b, bfirst_)) {  // (thread 0 defers nothing)
-      force_[ib] += fbx, force_[ib + 1] += fby, force_[ib + 2] += fbz;
-      torque_[ib] += tbx, torque_[ib + 1] += tby, torque_[ib + 2] += tbz;
+      double* f = force_ + 3L * b;
+      double* m = torque_ + 3L * b;
+      f[0] += fbx, f[1] += fby, f[2] += fbz;
+      m[0] += tbx, m[1] += tby, m[2] += tbz;
     } else {
       later_->push(t_, {b, Vec3(fbx, fby, fbz), Vec3(tbx, tby, tbz)});
     }
