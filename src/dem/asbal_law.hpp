@@ -49,8 +49,9 @@ inline bool prepared_prony(const PairConstants& c, double dt) {
   return c.prepared.dt == dt && law::same_terms(c.prepared.pn, c.prony_n) && law::same_terms(c.prepared.ps, c.prony_s);
 }
 inline void prony_elements(const law::PronyStep& en, const law::PronyStep& es, double vn, const Vec3& vt,
-                           ContactState& s, double* h) {
-  law::prony_elements(en, es, vn, vt.x(), vt.y(), vt.z(), h, s.fn_bind, s.fs_bind.x(), s.fs_bind.y(), s.fs_bind.z());
+                           ContactState& s, double* h, long stride) {
+  law::prony_elements(en, es, vn, vt.x(), vt.y(), vt.z(), h, stride, s.fn_bind, s.fs_bind.x(), s.fs_bind.y(),
+                      s.fs_bind.z());
 }
 
 inline void clear_binder(ContactState& s) {
@@ -62,15 +63,16 @@ inline void clear_binder(ContactState& s) {
 
 // BOND: the binder's tension capped while the bridge softens (a Prony binder's normal branches, the
 // first of its pw history columns, alike), the binder gone once it has broken.
-inline void bond(const PairConstants& c, const ContactGeometry& g, ContactState& s, double* prony, int pw) {
+inline void bond(const PairConstants& c, const ContactGeometry& g, ContactState& s, double* prony, int pw,
+                 long stride) {
   const double ft = c.bond_strength * binder_area(g.ra, g.rb, c.lmin);
   const double factor = law::bond_factor(s.bond, s.fn_bind, g.gap, ft, c.bond_softening);
   if (s.bond.stage == law::kBondBroken) {
     clear_binder(s);
-    std::fill_n(prony, pw, 0.0);
+    law::clear_branches(prony, pw, stride);
   } else if (factor != 1) {
     s.fn_bind *= factor;
-    for (int j = 0; j < (pw > 0 ? c.prony_n.branches() : 0); ++j) prony[j] *= factor;
+    for (int j = 0; j < (pw > 0 ? c.prony_n.branches() : 0); ++j) prony[j * stride] *= factor;
   }
 }
 
@@ -91,20 +93,22 @@ struct LawForces {
 };
 
 // The law for relative velocity v_rel = vn·n + vt (vt tangent), as asbal_update() states it.
-// `prony`: the contact's prony_columns(c) history columns, or nullptr (the Prony element left out).
+// `prony`: the contact's prony_columns(c) history columns, column j at prony[j·stride], or nullptr
+// (the Prony element left out).
 // `prepared`: the caller's word that prepare(c, dt) was called after c's constants last changed (the
 // engine's pair loops: it prepares its constants before each run of cycles), so that the Prony steps
 // are taken from the cache unchecked; otherwise the cache is used where it matches, as for Burgers.
 template <bool Binder>
 inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& vt, const PairConstants& c, double dt,
-                              ContactState& s, double* prony = nullptr, bool prepared = false) noexcept {
+                              ContactState& s, double* prony = nullptr, bool prepared = false,
+                              long stride = 1) noexcept {
   using namespace law_detail;
   LawForces r;
   const int pn = prony ? c.prony_n.branches() : 0, ps = prony ? c.prony_s.branches() : 0;
   const int pw = pn + 3 * ps;  // (the Prony columns in use)
   if (g.gap > c.lmin) {
     s = ContactState{};
-    std::fill_n(prony, pw, 0.0);
+    law::clear_branches(prony, pw, stride);
     return r;
   }
   r.type = g.gap <= 0 ? ContactType::TypeI : ContactType::TypeII;
@@ -119,7 +123,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     if constexpr (Binder) {
       turn_history(turn, flipped, s.fs_bind);
       turn_history(turn, flipped, s.uk_s);
-      if (ps > 0) law::turn_branches(turn, flipped, prony + pn, ps);
+      if (ps > 0) law::turn_branches(turn, flipped, prony + pn * stride, ps, stride);
     }
   }
   s.last_normal = n;
@@ -159,18 +163,18 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
                       vt, s);
     if (pw > 0) {
       if (prepared || prepared_prony(c, dt))
-        prony_elements(c.prepared.prony_n, c.prepared.prony_s, vn, vt, s, prony);
+        prony_elements(c.prepared.prony_n, c.prepared.prony_s, vn, vt, s, prony, stride);
       else
-        prony_elements(law::prony_step(c.prony_n, dt), law::prony_step(c.prony_s, dt), vn, vt, s, prony);
+        prony_elements(law::prony_step(c.prony_n, dt), law::prony_step(c.prony_s, dt), vn, vt, s, prony, stride);
     }
-    if (c.bond_strength > 0) bond(c, g, s, prony, pw);
+    if (c.bond_strength > 0) bond(c, g, s, prony, pw, stride);
     r.fn = s.fn_agg + s.fn_bind;
   } else {
     r.fn = s.fn_agg;
   }
   if (law::tension_cut(r.fn, c.binder_tension ? 0.0 : 1.0)) {
     clear_forces(s);
-    std::fill_n(prony, pw, 0.0);
+    law::clear_branches(prony, pw, stride);
     r.fn = 0;
     return r;
   }
@@ -183,14 +187,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
-    law::slip_branches(prony + pn, 3 * ps, true, 0.0);
+    law::slip_branches(prony + pn * stride, 3 * ps, true, 0.0, stride);
     fs.setZero();
   } else if (slip.scale != 0) {
     slip.set_ratio();
     for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
       for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
-      law::slip_branches(prony + pn, 3 * ps, false, slip.ratio);  // (as slid() scales)
+      law::slip_branches(prony + pn * stride, 3 * ps, false, slip.ratio, stride);  // (as slid() scales)
       fs = s.fs_agg + s.fs_bind;
     } else {
       fs = s.fs_agg;

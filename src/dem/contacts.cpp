@@ -115,7 +115,7 @@ Contacts Engine::Impl::contact_list() const {
     c.history_names = store.law_state.empty() ? prony_column_names(static_cast<int>(w)) : law->history_columns();
     for (int k = 0; k < store.size(); ++k)
       if (store.contact(k))
-        c.history.insert(c.history.end(), store.law_history.begin() + k * w, store.law_history.begin() + (k + 1) * w);
+        for (long j = 0; j < w; ++j) c.history.push_back(store.history(k)[j * kHistoryBlock]);
   }
   return c;
 }

@@ -21,6 +21,8 @@
 
 namespace asbal::dem {
 
+static_assert(kHistoryBlock == kLanes, "a run of lanes is a block of the history columns, or part of one");
+
 namespace {
 
 // The law's second pass over a run; Kept: some lane of it is to be redone (its history is then
@@ -212,52 +214,128 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   out.trouble = trouble;
 }
 
-// The Prony branches of each lane in range (one contact at a time, its branches in the vector
-// units), as asbal_forces steps them: a new contact's zeroed, a contact out of Lmin cleared, the
-// shear branches turned with the normal, all advanced; their sums to out.pg for the law's pass. A
-// lane to be redone is left to the general law.
+// The Prony branches of a run, column by column across its lanes (a run lies within one block of the
+// store's history columns: history_index), as asbal_forces steps them: a new contact's zeroed, a
+// contact out of Lmin cleared, the shear branches turned with the normal, all advanced; their sums
+// to out.pg for the law's pass. A lane out of range is left zero (its history is not read: it is a
+// new contact when it comes back); Kept: some lane is to be redone, and keeps its branches as they
+// were, for the redo.
+template <bool Kept>
 __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput& in, int k0, int n,
                                                           ElasticLaneOutput& out) {
   const law::PronyStep& en = *in.prony_n;
   const law::PronyStep& es = *in.prony_s;
-  const int w = in.prony_width, pn = en.m, ps = es.m;
-  constexpr int kAhead = 4;  // rows fetched ahead: a contact's branches span several cache lines
+  const int pn = en.m, ps = es.m, w = pn + 3 * ps;  // (= in.prony_width: one pair type)
+  double* const H = in.prony + history_index(k0, in.prony_width);  // column c of lane i at H[c·kLanes + i]
+  const double lmin = in.lmin;
+  ElasticLaneOutput::Prony& p = out.prony;
+  // the next block's columns fetched into cache as this one's are stepped (no further than the list)
+  const long next = (k0 / kLanes + 1) * kLanes * static_cast<long>(in.prony_width);
+  const double* const ahead = next < in.prony_size ? in.prony + next : nullptr;
+  const auto fetch = [&](int c) {
+    if (ahead)
+      for (int l = 0; l < kLanes; l += 8) __builtin_prefetch(ahead + c * kLanes + l, 1);
+  };
+  double fresh = 0;
+#pragma omp simd reduction(max : fresh)
   for (int i = 0; i < n; ++i) {
-    if (i + kAhead < n && within_contact_range(out.dist[i + kAhead], out.ra[i + kAhead], out.rb[i + kAhead], in.lmin)) {
-      const double* q = in.prony + static_cast<long>(k0 + i + kAhead) * w;
-      for (int c = 0; c < w; c += 8) __builtin_prefetch(q + c, 1);
-    }
-    double fn = 0, fx = 0, fy = 0, fz = 0;
-    const double dist = out.dist[i], ra = out.ra[i], rb = out.rb[i];
-    if (out.redo[i] == 0 && within_contact_range(dist, ra, rb, in.lmin)) {
-      double* h = in.prony + static_cast<long>(k0 + i) * w;
-      const double last = out.last[i];
-      if (last == 0) std::fill_n(h, w, 0.0);
-      if (dist - (ra + rb) > in.lmin) {
-        std::fill_n(h, pn + 3 * ps, 0.0);
-      } else {
-        const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
-        const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
-        if (last != 0 && law::normal_moved(ox, oy, oz, nx, ny, nz))
-          law::turn_branches(law::Turn(ox, oy, oz, nx, ny, nz), false, h + pn, ps);
-        law::prony_elements(en, es, out.vn[i], out.vt[0][i], out.vt[1][i], out.vt[2][i], h, fn, fx, fy, fz);
-      }
-    }
-    out.pg[0][i] = fn, out.pg[1][i] = fx, out.pg[2][i] = fy, out.pg[3][i] = fz;
+    const double dist = out.dist[i], ra = out.ra[i], rb = out.rb[i], last = out.last[i];
+    const bool act = (!Kept || out.redo[i] == 0) & within_contact_range(dist, ra, rb, lmin);
+    p.act[i] = act ? 1.0 : 0.0;
+    p.live[i] = act & !(dist - (ra + rb) > lmin) ? 1.0 : 0.0;
+    p.fresh[i] = act & (last == 0) ? 1.0 : 0.0;
+    fresh = std::max(fresh, p.fresh[i]);
+    const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
+    const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+    p.turn[i] = (last != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz) ? 1.0 : 0.0;
+    const law::Turn t(ox, oy, oz, nx, ny, nz);
+    p.t[0][i] = t.inv1, p.t[1][i] = t.sx, p.t[2][i] = t.sy, p.t[3][i] = t.sz;
+    for (int c = 0; c < 4; ++c)
+      for (int q = 0; q < 4; ++q) p.sum[c][q][i] = 0;
   }
+  if (fresh != 0)  // (a few lanes a run at most: new contacts)
+    for (int i = 0; i < n; ++i)
+      if (p.fresh[i] != 0) law::clear_branches(H + i, w, kLanes);
+  // (a lane that is not turned keeps its branches as they are; out of range, or out of Lmin: zero)
+  for (int j = 0; j < pn; ++j) {
+    double* const h = H + j * kLanes;
+    double* const s = p.sum[0][law::prony_partial(j)];
+    fetch(j);
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double h0 = h[i];
+      const double f = law::prony_branch(en, j, h0, out.vn[i]);
+      const double g = p.live[i] != 0 ? f : 0.0;
+      h[i] = Kept && p.act[i] == 0 ? h0 : g;
+      s[i] += g;
+    }
+  }
+  for (int j = 0; j < ps; ++j) {
+    double* const hx = H + (pn + j) * kLanes;
+    double* const hy = hx + ps * kLanes;
+    double* const hz = hy + ps * kLanes;
+    const int q = law::prony_partial(j);
+    fetch(pn + j);
+    fetch(pn + ps + j);
+    fetch(pn + 2 * ps + j);
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double x0 = hx[i], y0 = hy[i], z0 = hz[i];
+      double x = x0, y = y0, z = z0;
+      law::Turn::of(p.t[0][i], p.t[1][i], p.t[2][i], p.t[3][i], out.n[0][i], out.n[1][i], out.n[2][i]).apply(x, y, z);
+      const bool turned = p.turn[i] != 0, live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
+      const double bx = law::prony_branch(es, j, turned ? x : x0, out.vt[0][i]);
+      const double by = law::prony_branch(es, j, turned ? y : y0, out.vt[1][i]);
+      const double bz = law::prony_branch(es, j, turned ? z : z0, out.vt[2][i]);
+      const double fx = live ? bx : 0.0, fy = live ? by : 0.0, fz = live ? bz : 0.0;
+      hx[i] = kept ? x0 : fx;
+      hy[i] = kept ? y0 : fy;
+      hz[i] = kept ? z0 : fz;
+      p.sum[1][q][i] += fx;
+      p.sum[2][q][i] += fy;
+      p.sum[3][q][i] += fz;
+    }
+  }
+#pragma omp simd
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 4; ++c) out.pg[c][i] = law::prony_total(p.sum[c][0][i], p.sum[c][1][i], p.sum[c][2][i], p.sum[c][3][i]);
 }
 
-// What the law's pass did to the binder forces, done to the branches.
+// What the law's pass did to the binder forces (out.pmode), done to the branches, column by column.
 __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& in, int k0, int n,
-                                                       const ElasticLaneOutput& out) {
-  const int w = in.prony_width, pn = in.prony_n->m, ps = in.prony_s->m;
+                                                       ElasticLaneOutput& out) {
+  const int pn = in.prony_n->m, ps = in.prony_s->m;
+  double* const H = in.prony + history_index(k0, in.prony_width);
+  ElasticLaneOutput::Prony& p = out.prony;  // (its arrays reused)
+  double* const ratio = p.live;             // the slip's factor (1: no slip)
+  double* const drop = p.fresh;             // 1: the shear branches dropped
+  double* const clear = p.turn;             // 1: all branches cleared
+  double any = 0, cleared = 0;
+#pragma omp simd reduction(max : any, cleared)
   for (int i = 0; i < n; ++i) {
-    if (out.redo[i] != 0 || out.flag[i] == 0 || out.pmode[i] == 0) continue;
-    double* h = in.prony + static_cast<long>(k0 + i) * w;
-    if (out.pmode[i] == 3)
-      std::fill_n(h, pn + 3 * ps, 0.0);
-    else
-      law::slip_branches(h + pn, 3 * ps, out.pmode[i] == 2, out.pratio[i]);
+    const double m = out.pmode[i], r = out.pratio[i];
+    const double mode = (out.redo[i] == 0) & (out.flag[i] != 0) ? m : 0.0;
+    ratio[i] = mode == 1 ? r : 1.0;
+    drop[i] = mode >= 2 ? 1.0 : 0.0;
+    clear[i] = mode == 3 ? 1.0 : 0.0;
+    any = std::max(any, mode);
+    cleared = std::max(cleared, clear[i]);
+  }
+  if (any == 0) return;
+  if (cleared != 0)
+    for (int j = 0; j < pn; ++j) {
+      double* const h = H + j * kLanes;
+#pragma omp simd
+      for (int i = 0; i < n; ++i) {
+        const double h0 = h[i];
+        h[i] = clear[i] != 0 ? 0.0 : h0;
+      }
+    }
+  // (× 1 where there is no slip: the branch as it is)
+  for (int j = pn; j < pn + 3 * ps; ++j) {
+    double* const h = H + j * kLanes;
+#pragma omp simd
+    for (int i = 0; i < n; ++i) h[i] = law::slipped_branch(h[i], drop[i] != 0, ratio[i]);
   }
 }
 
@@ -302,7 +380,12 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
   }
 
   out.any_redo = any_redo;
-  if constexpr (B == LaneBinder::Prony) prony_branches(in, k0, n, out);
+  if constexpr (B == LaneBinder::Prony) {
+    if (any_redo != 0)
+      prony_branches<true>(in, k0, n, out);
+    else
+      prony_branches<false>(in, k0, n, out);
+  }
   if (any_redo != 0)
     law_pass<B, Cohesive, true>(in, limit, k0, n, out);
   else
@@ -333,7 +416,7 @@ void gather_lanes(const LaneParticles& p, const int* pa, const int* pb, const st
   const double* __restrict spin = p.spin;
   const double* __restrict rad = p.radius;
   for (int i = 0; i < ahead; ++i) {  // the next run's partners, from memory while this one computes
-    const long c = pb[i + kLanes];
+    const long c = pb[n + i];
     __builtin_prefetch(pos + 3 * c);
     __builtin_prefetch(vel + 3 * c);
     __builtin_prefetch(spin + 3 * c);

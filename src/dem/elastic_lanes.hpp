@@ -46,8 +46,10 @@ struct ElasticLaneInput {
   bool damp;
   bool tension;                                  // PairConstants::binder_tension
   law::BinderStep normal, shear;
-  // LaneBinder::Prony: the history columns (prony_width per pair, from pair 0) and the steps
+  // LaneBinder::Prony: the history columns (prony_width per pair, by blocks of kLanes pairs:
+  // history_index; a run lies within one block) and the steps
   double* prony;
+  long prony_size;  // (doubles)
   int prony_width;
   const law::PronyStep *prony_n, *prony_s;
 };
@@ -76,13 +78,17 @@ struct ElasticLaneOutput {
   // the advanced branches, and what the law did to them (0 nothing, 1 slip scaled by pratio, 2 slip
   // dropped the shear, 3 cleared)
   alignas(64) double pg[4][kLanes], pmode[kLanes], pratio[kLanes];
+  struct Prony {  // the branches' pass: which lanes advance them, each lane's turn, the sums
+    alignas(64) double act[kLanes], live[kLanes], fresh[kLanes], turn[kLanes], t[4][kLanes];
+    alignas(64) double sum[4][4][kLanes];  // component (n, x, y, z), partial sum (prony_partial)
+  } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
 };
 
 // The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, dv, u, ra, rb,
 // and each pair's last type from its flag (PairStore::flag) into out.last: pos, vel and spin are x,
-// y, z of each particle in turn. The partners b[i + kLanes] of the next run (i < ahead) are fetched
+// y, z of each particle in turn. The partners b[n + i] of the next run (i < ahead) are fetched
 // into cache meanwhile.
 struct LaneParticles {
   const double *pos, *vel, *spin, *radius;

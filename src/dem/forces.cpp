@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -50,6 +51,7 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairRows& r
   const int* first = st.first.data();
   const int* partner = st.b.data();
   std::uint8_t* flag = st.flag.data();
+  std::vector<double> own_history(Generic ? st.history_width : 0);
   for (int a = lo; a < hi; ++a) {
     sums.begin(a);
     const Vec3 xa = pos[a], va = vel[a], wa = spin[a];
@@ -76,10 +78,13 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairRows& r
       LawForces r;
       Vec3 fb, tqa, tqb;
       if constexpr (Generic) {
+        // the law's own history columns, as one array (a new contact's zero)
         const int w = st.history_width;
-        double* own_history = w > 0 ? st.law_history.data() + static_cast<long>(k) * w : nullptr;
-        if (w > 0 && !(flag[k] & kInRange)) std::fill_n(own_history, w, 0.0);  // a new contact's
-        const ContactResult res = w > 0 ? law->update_history(geo, pc, dt, cs, own_history) : law->update(geo, pc, dt, cs);
+        double* stored = w > 0 ? st.history(k) : nullptr;
+        for (int j = 0; j < w; ++j) own_history[j] = (flag[k] & kInRange) ? stored[j * kHistoryBlock] : 0.0;
+        const ContactResult res =
+            w > 0 ? law->update_history(geo, pc, dt, cs, own_history.data()) : law->update(geo, pc, dt, cs);
+        for (int j = 0; j < w; ++j) stored[j * kHistoryBlock] = own_history[j];
         r = {res.type, res.fn, res.fs, res.sliding};
         // the law's own moments, and the damping as pair_forces() adds it
         LawForces shearless = r;
@@ -94,10 +99,10 @@ void Engine::Impl::pair_loop(int lo, int hi, double dt, double beta, PairRows& r
         double* prony = nullptr;  // the Prony branches, in the history columns
         if constexpr (Binder) {
           const int w = st.history_width;
-          prony = w > 0 ? st.law_history.data() + static_cast<long>(k) * w : nullptr;
-          if (w > 0 && !(flag[k] & kInRange)) std::fill_n(prony, w, 0.0);  // a new contact's
+          prony = w > 0 ? st.history(k) : nullptr;
+          if (w > 0 && !(flag[k] & kInRange)) law::clear_branches(prony, w, kHistoryBlock);  // a new contact's
         }
-        r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs, prony, true);  // (prepare() ran for this dt)
+        r = asbal_forces<Binder>(geo, vn, vt, pc, dt, cs, prony, true, kHistoryBlock);  // (prepared for this dt)
         const PairForces f = pair_forces(r, n, vn, vt, pc, Damp ? beta : 0.0, ra, geo.rb);
         fb = f.fb;
         tqa = f.ta;
@@ -129,9 +134,9 @@ void Engine::Impl::contact_forces(double dt) {
   {  // the history columns: the law's own, or the built-in law's Prony branches (present from the first
      // list built under them; a change of width starts them afresh)
     const int w = generic ? static_cast<int>(law->history_columns().size()) : prony_width;
-    if (store.history_width != w || store.law_history.size() != store.b.size() * static_cast<std::size_t>(w)) {
+    if (store.history_width != w || store.law_history.size() != history_size(store.b.size(), w)) {
       store.history_width = w;
-      store.law_history.assign(store.b.size() * static_cast<std::size_t>(w), 0.0);
+      store.law_history.assign(history_size(store.b.size(), w), 0.0);
     }
   }
   if (beta > 0 && record) {  // the damping record takes the room of the list rebuild's scratch

@@ -86,6 +86,7 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     in.normal = pc.prepared.step_n;  // (lane_pair is prepared for this dt)
     in.shear = pc.prepared.step_s;
     in.prony = st.law_history.data();
+    in.prony_size = static_cast<long>(st.law_history.size());
     in.prony_width = st.history_width;
     in.prony_n = &pc.prepared.prony_n;
     in.prony_s = &pc.prepared.prony_s;
@@ -113,8 +114,8 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     const double vn = kin.vn;
     const Vec3& vt = kin.vt;
     ContactState cs = st.state(k);
-    double* branches = prony ? st.law_history.data() + static_cast<long>(k) * st.history_width : nullptr;
-    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs, branches, true)
+    double* branches = prony ? st.history(k) : nullptr;
+    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs, branches, true, kHistoryBlock)
                                : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
     if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
@@ -135,8 +136,8 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
   const int k_lo = st.first[lo], k_hi = st.first[hi];
 
   ElasticLaneOutput out;
-  for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
-    const int n = std::min(kLanes, k_hi - k0);
+  for (int k0 = k_lo, n = 0; k0 < k_hi; k0 += n) {
+    n = std::min(kLanes - k0 % kLanes, k_hi - k0);  // (a run within one block of the history columns)
     const bool all_own = sums.own(k0, k0 + n);
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);

@@ -51,7 +51,7 @@ void resize(PairStore& s, std::size_t n, bool binder, bool bond, bool damping, b
   s.damping.assign(damping ? n : 0, Vec3::Zero());
   s.law_state.assign(generic ? n : 0, ContactState{});
   s.law_out.assign(generic ? n : 0, LawOutput{});
-  s.law_history.assign(n * s.history_width, 0.0);
+  s.law_history.assign(history_size(n, s.history_width), 0.0);
 }
 
 // The CSR of the store's pairs (a, b sorted by (a, b)) and the first listed partner below each
@@ -74,13 +74,23 @@ void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {
   v.swap(spare);
 }
 
-// The history columns, w per pair, likewise.
-void remap_columns(LargeVector<double>& v, const LargeVector<int>& from, long n, int w) {
+// The history columns, w per pair (by blocks: history_index), likewise (a pair without a history:
+// zero).
+void remap_columns(LargeVector<double>& v, LargeVector<double>& spare, const LargeVector<int>& from, long n, int w,
+                   int threads) {
   if (v.empty() || w == 0) return;
-  LargeVector<double> out(static_cast<std::size_t>(n * w), 0.0);
-  for (long i = 0; i < n; ++i)
-    if (from[i] >= 0) std::copy_n(v.begin() + static_cast<long>(from[i]) * w, w, out.begin() + i * w);
-  v.swap(out);
+  spare.resize(history_size(n, w));
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    double* y = spare.data() + history_index(i, w);
+    if (from[i] >= 0) {
+      const double* x = v.data() + history_index(from[i], w);
+      for (long c = 0; c < w * kHistoryBlock; c += kHistoryBlock) y[c] = x[c];
+    } else {
+      law::clear_branches(y, w, kHistoryBlock);
+    }
+  }
+  v.swap(spare);
 }
 }  // namespace
 
@@ -121,7 +131,7 @@ void rebuild(PairStore& store, PairList& pairs, int np, int threads) {
   remap(store.law_state, states, from, n, threads);
   LargeVector<LawOutput> outs;
   remap(store.law_out, outs, from, n, threads);
-  remap_columns(store.law_history, from, n, store.history_width);
+  remap_columns(store.law_history, store.spare_history, from, n, store.history_width, threads);
   if (store.flag.empty()) store.flag.assign(n, 0);  // the first list
   if (store.agg.fn.empty()) store.agg.assign(n);
 }
@@ -151,9 +161,8 @@ void rebuild(PairStore& store, const PairList& pairs, int np, bool generic, cons
       store.flag[k] = static_cast<std::uint8_t>(kInRange | static_cast<int>(t));
       store.agg.set_geometry(k, s.last_normal, 0.0);
       store.set_state(k, s);
-      const long w = store.history_width;
-      if (w > 0)
-        std::copy_n(old.history.begin() + static_cast<long>(j) * w, w, store.law_history.begin() + k * w);
+      const int w = store.history_width;
+      for (int c = 0; c < w; ++c) store.history(k)[c * kHistoryBlock] = old.history[j * w + c];
     }
 }
 

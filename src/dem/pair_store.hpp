@@ -111,6 +111,15 @@ struct BondArrays {
   }
 };
 
+// The history columns are kept by blocks of kHistoryBlock consecutive pairs, column by column within
+// a block (the vector lanes run each column across a block's pairs): column c of pair k at
+// history_index(k, w) + c·kHistoryBlock, w columns a pair.
+inline constexpr int kHistoryBlock = 64;
+inline long history_index(long k, int w) { return k / kHistoryBlock * kHistoryBlock * w + k % kHistoryBlock; }
+inline std::size_t history_size(std::size_t pairs, int w) {  // (whole blocks)
+  return (pairs + kHistoryBlock - 1) / kHistoryBlock * kHistoryBlock * static_cast<std::size_t>(w);
+}
+
 struct PairStore {
   LargeVector<int> first;            // pairs of particle a are [first[a], first[a + 1])
   LargeVector<int> a;                // a of each pair
@@ -126,18 +135,22 @@ struct PairStore {
   // A contact law other than the built-in one keeps its whole state and its result per pair.
   LargeVector<ContactState> law_state;
   LargeVector<LawOutput> law_out;
-  // and its own history columns (ContactLaw::history_columns), pair k's at [k·w, (k + 1)·w); under
-  // the built-in law these columns hold the Prony branches (prony_columns() of the pair's type in use)
+  // and its own history columns (ContactLaw::history_columns), w a pair, by blocks (history_index);
+  // under the built-in law these columns hold the Prony branches (prony_columns() of the pair's type
+  // in use)
   int history_width = 0;
   LargeVector<double> law_history;
+  double* history(int k) { return law_history.data() + history_index(k, history_width); }  // (column 0)
+  const double* history(int k) const { return law_history.data() + history_index(k, history_width); }
   // rebuild()'s scratch, kept from one rebuild to the next (fresh pages for every list would cost
   // more than moving the history): new pair → old pair, and one field's worth of storage
   LargeVector<int> from;
-  LargeVector<double> spare;
+  LargeVector<double> spare, spare_history;
   LargeVector<std::uint8_t> spare_flag;
   void release_scratch() {
     from = {};
     spare = {};
+    spare_history = {};
     spare_flag = {};
   }
 

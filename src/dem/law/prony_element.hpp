@@ -76,27 +76,40 @@ inline PronyStep prony_step(const PronyBinder& p, double dt) {
   return e;
 }
 
-// The sum of m branch forces in one fixed order, four partial sums (branch j in sum j mod 4), then
+// One branch over the step, driven by v: f ← a_j f − b_j v.
+inline double prony_branch(const PronyStep& e, int j, double f, double v) { return e.a[j] * f - e.b[j] * v; }
+
+// The sum of branch forces in one fixed order, four partial sums (branch j in sum j mod 4), then
 // (s0 + s1) + (s2 + s3): every path rounds alike, and the adds do not wait on each other.
-inline double prony_sum(const double* f, int m) {
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  int j = 0;
-  for (; j + 4 <= m; j += 4) {
-    s0 += f[j];
-    s1 += f[j + 1];
-    s2 += f[j + 2];
-    s3 += f[j + 3];
-  }
-  if (j < m) s0 += f[j];
-  if (j + 1 < m) s1 += f[j + 1];
-  if (j + 2 < m) s2 += f[j + 2];
-  return (s0 + s1) + (s2 + s3);
+inline int prony_partial(int j) { return j & 3; }
+inline double prony_total(double s0, double s1, double s2, double s3) { return (s0 + s1) + (s2 + s3); }
+struct PronySum {
+  double s[4] = {0, 0, 0, 0};
+  void add(int j, double f) { s[prony_partial(j)] += f; }
+  double total() const { return prony_total(s[0], s[1], s[2], s[3]); }
+};
+
+// A contact's branch columns: column j at f[j·stride] (stride 1 for a contact's own array; the
+// engine's store keeps a block of pairs column by column, PairStore).
+inline double prony_sum(const double* f, int m, long stride = 1) {
+  PronySum s;
+  for (int j = 0; j < m; ++j) s.add(j, f[j * stride]);
+  return s.total();
 }
 
 // The m branch forces f of one component driven by v over the step; returns their sum.
-inline double prony_advance(const PronyStep& e, double v, double* f) {
-  for (int j = 0; j < e.m; ++j) f[j] = e.a[j] * f[j] - e.b[j] * v;
-  return prony_sum(f, e.m);
+inline double prony_advance(const PronyStep& e, double v, double* f, long stride = 1) {
+  PronySum s;
+  for (int j = 0; j < e.m; ++j) {
+    f[j * stride] = prony_branch(e, j, f[j * stride], v);
+    s.add(j, f[j * stride]);
+  }
+  return s.total();
+}
+
+// m branch columns zeroed.
+inline void clear_branches(double* f, int m, long stride = 1) {
+  for (int j = 0; j < m; ++j) f[j * stride] = 0.0;
 }
 
 }  // namespace law

@@ -23,6 +23,13 @@ struct Turn {
       : inv1(1 / (1 + (ox * nx_ + oy * ny_ + oz * nz_))), sx(ox + nx_), sy(oy + ny_), sz(oz + nz_), nx(nx_), ny(ny_),
         nz(nz_) {}
 
+  // A turn from its numbers (the vector lanes keep each lane's between passes).
+  static Turn of(double inv1, double sx, double sy, double sz, double nx, double ny, double nz) {
+    Turn t;
+    t.inv1 = inv1, t.sx = sx, t.sy = sy, t.sz = sz, t.nx = nx, t.ny = ny, t.nz = nz;
+    return t;
+  }
+
   // o ≈ −n: no unique rotation (the caller projects instead, or hands the pair to a law that does).
   static bool flipped(double ox, double oy, double oz, double nx, double ny, double nz) {
     return 1 + (ox * nx + oy * ny + oz * nz) < 1e-12;
@@ -50,6 +57,9 @@ struct Turn {
     y = m2 > 0 ? y * f : 0.0;
     z = m2 > 0 ? z * f : 0.0;
   }
+
+ private:
+  Turn() = default;
 };
 
 }  // namespace asbal::dem::law
