@@ -290,16 +290,19 @@ TEST(ContactProny, LanesMatchTheScalarLoopWithTensionAndCohesion) {
 }
 TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([](Engine&) {}); }
 
-TEST(ContactProny, BitwiseForOneAndTwoThreads) {
+// (each thread's pairs begin anywhere in a block of the history columns: its first run is part of one)
+TEST(ContactProny, BitwiseForOneTwoAndThreeThreads) {
   const long cycles = testing::kSanitized ? 40 : 1000;
   static const Packing p = testing::dense_packing(200);
   Engine one = bench_engine(p, BenchMode::Prony);
   one.cycle(cycles);
   ASSERT_GT(one.measure().n_type2, 0);
-  Engine two = bench_engine(p, BenchMode::Prony);
-  two.set_threads(2);
-  two.cycle(cycles);
-  EXPECT_TRUE(two.serialize() == one.serialize());
+  for (int threads : {2, 3}) {
+    Engine more = bench_engine(p, BenchMode::Prony);
+    more.set_threads(threads);
+    more.cycle(cycles);
+    EXPECT_TRUE(more.serialize() == one.serialize()) << threads << " threads";
+  }
 }
 
 // Δt = f·2·sqrt(m_min/k_max), k_max the larger of kn and the binder's instantaneous contact stiffness
