@@ -290,6 +290,42 @@ TEST(ContactProny, LanesMatchTheScalarLoopWithTensionAndCohesion) {
 }
 TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([](Engine&) {}); }
 
+// A contact whose centre line turns over within one step: the vector lanes leave its branches as they
+// were and hand it to the general law, which projects them (docs/model.md §4.2); the same as the
+// scalar loop, bitwise, and the branches still sum to the binder force.
+TEST(ContactProny, ReversedNormalIsRedoneBitwise) {
+  Packing p;
+  p.cell = Vec3(0.05, 0.05, 0.05);
+  p.pos = {Vec3(0.02, 0.02, 0.02), Vec3(0.0255, 0.02, 0.02)};  // m: overlap 0.5 mm along +x
+  p.radius = {0.003, 0.003};
+  std::vector<EngineState> ends;
+  for (bool lanes : {true, false}) {
+    Engine e = bench_engine(p, BenchMode::Prony);
+    e.set_damping(0, 0, false, false);
+    EngineTesting::set_vector_law(e, lanes);
+    e.set_velocity(1, Vec3(0, 0.2, 0.1), Vec3::Zero());  // m/s: the shear branches load
+    e.cycle(3);
+    EngineState st = e.capture();
+    ASSERT_EQ(st.c.size(), 1);
+    ASSERT_GT(st.c.state[0].fs_bind.norm(), 0);
+    st.p.pos[0] = Vec3(0.02, 0.02, 0.02);  // the same overlap along −x, exactly
+    st.p.pos[1] = Vec3(0.0145, 0.02, 0.02);
+    st.c.state[0].last_normal = Vec3(1, 0, 0);
+    e.restore(st);
+    e.cycle(2);
+    ends.push_back(e.capture());
+  }
+  const Contacts &fast = ends[0].c, &slow = ends[1].c;
+  ASSERT_EQ(fast.size(), 1);
+  ASSERT_EQ(slow.size(), 1);
+  EXPECT_LT(fast.state[0].last_normal.x(), 0);  // the contact went on with the reversed normal
+  EXPECT_EQ(fast.state[0].fs_bind, slow.state[0].fs_bind);
+  EXPECT_EQ(fast.state[0].fn_bind, slow.state[0].fn_bind);
+  EXPECT_EQ(fast.history, slow.history);
+  EXPECT_GT(fast.state[0].fs_bind.norm(), 0);
+  EXPECT_EQ(ends[0].p.vel[1], ends[1].p.vel[1]);
+}
+
 // (each thread's pairs begin anywhere in a block of the history columns: its first run is part of one)
 TEST(ContactProny, BitwiseForOneTwoAndThreeThreads) {
   const long cycles = testing::kSanitized ? 40 : 1000;
