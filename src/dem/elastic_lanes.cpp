@@ -282,7 +282,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     for (int i = 0; i < n; ++i) {
       const double x0 = hx[i], y0 = hy[i], z0 = hz[i];
       double x = x0, y = y0, z = z0;
-      law::Turn::of(p.t[0][i], p.t[1][i], p.t[2][i], p.t[3][i], out.n[0][i], out.n[1][i], out.n[2][i]).apply(x, y, z);
+      law::Turn::of(p.t[0][i], p.t[1][i], p.t[2][i], p.t[3][i], out.n[0][i], out.n[1][i], out.n[2][i])
+          .apply(x, y, z);
       const bool turned = p.turn[i] != 0, live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
       const double bx = law::prony_branch(es, j, turned ? x : x0, out.vt[0][i]);
       const double by = law::prony_branch(es, j, turned ? y : y0, out.vt[1][i]);
@@ -298,7 +299,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
   }
 #pragma omp simd
   for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 4; ++c) out.pg[c][i] = law::prony_total(p.sum[c][0][i], p.sum[c][1][i], p.sum[c][2][i], p.sum[c][3][i]);
+    for (int c = 0; c < 4; ++c)
+      out.pg[c][i] = law::prony_total(p.sum[c][0][i], p.sum[c][1][i], p.sum[c][2][i], p.sum[c][3][i]);
 }
 
 // What the law's pass did to the binder forces (out.pmode), done to the branches, column by column.
