@@ -294,13 +294,9 @@ TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([]
 // were and hand it to the general law, which projects them (docs/model.md §4.2); the same as the
 // scalar loop, bitwise, and the branches still sum to the binder force.
 TEST(ContactProny, ReversedNormalIsRedoneBitwise) {
-  Packing p;
-  p.cell = Vec3(0.05, 0.05, 0.05);
-  p.pos = {Vec3(0.02, 0.02, 0.02), Vec3(0.0255, 0.02, 0.02)};  // m: overlap 0.5 mm along +x
-  p.radius = {0.003, 0.003};
   std::vector<EngineState> ends;
   for (bool lanes : {true, false}) {
-    Engine e = bench_engine(p, BenchMode::Prony);
+    Engine e = bench_engine(testing::overlapping_pair(), BenchMode::Prony);
     e.set_damping(0, 0, false, false);
     EngineTesting::set_vector_law(e, lanes);
     e.set_velocity(1, Vec3(0, 0.2, 0.1), Vec3::Zero());  // m/s: the shear branches load
@@ -308,9 +304,7 @@ TEST(ContactProny, ReversedNormalIsRedoneBitwise) {
     EngineState st = e.capture();
     ASSERT_EQ(st.c.size(), 1);
     ASSERT_GT(st.c.state[0].fs_bind.norm(), 0);
-    st.p.pos[0] = Vec3(0.02, 0.02, 0.02);  // the same overlap along −x, exactly
-    st.p.pos[1] = Vec3(0.0145, 0.02, 0.02);
-    st.c.state[0].last_normal = Vec3(1, 0, 0);
+    testing::reverse_pair(st);
     e.restore(st);
     e.cycle(2);
     ends.push_back(e.capture());

@@ -119,4 +119,20 @@ inline Packing dense_packing(int n) {
   return build_packing(q);
 }
 
+// Two 6 mm spheres overlapping by 0.5 mm along +x in a 5 cm cell, and the same pair with b moved
+// through a to the same overlap along −x, exactly (its normal reverses within one step: the vector
+// lanes hand such a contact to the general law), the contact's last normal +x.
+inline Packing overlapping_pair() {
+  Packing p;
+  p.cell = Vec3(0.05, 0.05, 0.05);
+  p.pos = {Vec3(0.02, 0.02, 0.02), Vec3(0.0255, 0.02, 0.02)};  // m
+  p.radius = {0.003, 0.003};
+  return p;
+}
+inline void reverse_pair(EngineState& st) {
+  st.p.pos[0] = Vec3(0.02, 0.02, 0.02);
+  st.p.pos[1] = Vec3(0.0145, 0.02, 0.02);
+  st.c.state[0].last_normal = Vec3(1, 0, 0);
+}
+
 }  // namespace asbal::dem::testing

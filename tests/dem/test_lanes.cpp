@@ -121,13 +121,9 @@ TEST(Lanes, HertzDirectPathMatchesTheGeneralLawBitwise) {
 // A contact whose centre line turns over within one step (b passes through a): the stored shear has no
 // unique rotation, and the vector loop hands the pair back to the general law.
 TEST(Lanes, ReversedNormalIsRedoneByTheGeneralLaw) {
-  Packing p;
-  p.cell = Vec3(0.05, 0.05, 0.05);
-  p.pos = {Vec3(0.02, 0.02, 0.02), Vec3(0.0255, 0.02, 0.02)};  // m: overlap 0.5 mm along +x
-  p.radius = {0.003, 0.003};
   std::vector<EngineState> ends;
   for (bool general : {false, true}) {
-    Engine e = bench_engine(p, BenchMode::Binder);
+    Engine e = bench_engine(testing::overlapping_pair(), BenchMode::Binder);
     e.set_damping(0, 0, false, false);  // (bitwise: see above)
     if (general) e.set_contact_law(std::make_shared<GeneralPath>());
     e.set_velocity(1, Vec3(0, 0.2, 0.1), Vec3::Zero());  // m/s: a shear history forms
@@ -135,9 +131,7 @@ TEST(Lanes, ReversedNormalIsRedoneByTheGeneralLaw) {
     EngineState st = e.capture();
     ASSERT_EQ(st.c.size(), 1);
     ASSERT_GT(st.c.state[0].fs_agg.norm(), 0);
-    st.p.pos[0] = Vec3(0.02, 0.02, 0.02);  // the same overlap along −x, exactly
-    st.p.pos[1] = Vec3(0.0145, 0.02, 0.02);
-    st.c.state[0].last_normal = Vec3(1, 0, 0);
+    testing::reverse_pair(st);
     e.restore(st);
     e.cycle(2);
     ends.push_back(e.capture());
