@@ -7,7 +7,6 @@
 #include <climits>
 #include <cmath>
 #include <optional>
-#include <type_traits>
 
 #include "dem/asbal_law.hpp"
 #include "dem/elastic_lanes.hpp"
@@ -15,6 +14,25 @@
 #include "dem/pair_kinematics.hpp"
 
 namespace asbal::dem {
+
+namespace {
+
+// A run's forces and moments to the particles' sums, in pair order: a function of its own, so that
+// the loop's code does not change with the law's set-up and redo around it. A pair out of range has
+// forces and moments of exactly zero (no aggregate, binder or damping force): its sums change
+// nothing, and skipping it would cost a branch the processor cannot guess.
+template <bool Stress>
+[[gnu::noinline]] void sum_lanes(PairSums& to, bool own, const int* pa, const int* pb, int n,
+                                 const ElasticLaneOutput& out) {
+  PairSums sums = to;  // (a local: its sums stay in registers)
+  for (int i = 0; i < n; ++i)
+    sums.add<Stress>(own, pa[i], pb[i], out.fb[0][i], out.fb[1][i], out.fb[2][i], out.ta[0][i], out.ta[1][i],
+                     out.ta[2][i], out.tb[0][i], out.tb[1][i], out.tb[2][i], out.ra[i] + out.rb[i], out.n[0][i],
+                     out.n[1][i], out.n[2][i]);
+  to = sums;
+}
+
+}  // namespace
 
 void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRows& rows, PairTrouble& bad) {
   PairSums sums(s.p, store, rows, deferred);
@@ -68,6 +86,7 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     in.normal = pc.prepared.step_n;  // (lane_pair is prepared for this dt)
     in.shear = pc.prepared.step_s;
     in.prony = st.law_history.data();
+    in.prony_size = static_cast<long>(st.law_history.size());
     in.prony_width = st.history_width;
     in.prony_n = &pc.prepared.prony_n;
     in.prony_s = &pc.prepared.prony_s;
@@ -95,8 +114,8 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
     const double vn = kin.vn;
     const Vec3& vt = kin.vt;
     ContactState cs = st.state(k);
-    double* branches = prony ? st.law_history.data() + static_cast<long>(k) * st.history_width : nullptr;
-    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs, branches, true)
+    double* branches = prony ? st.history(k) : nullptr;
+    const LawForces r = binder ? asbal_forces<true>(geo, vn, vt, pc, dt, cs, branches, true, kHistoryBlock)
                                : asbal_forces<false>(geo, vn, vt, pc, dt, cs);
     h.set_force(k, cs.fn_agg, cs.fs_agg);
     if (binder) st.binder.set(k, {cs.fn_bind, cs.uk_n, cs.fs_bind, cs.uk_s});
@@ -117,8 +136,8 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
   const int k_lo = st.first[lo], k_hi = st.first[hi];
 
   ElasticLaneOutput out;
-  for (int k0 = k_lo; k0 < k_hi; k0 += kLanes) {
-    const int n = std::min(kLanes, k_hi - k0);
+  for (int k0 = k_lo, n = 0; k0 < k_hi; k0 += n) {
+    n = std::min(kLanes - k0 % kLanes, k_hi - k0);  // (a run within one block of the history columns)
     const bool all_own = sums.own(k0, k0 + n);
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     kernel(in, s.set.overlap_limit, k0, n, out);
@@ -141,18 +160,10 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
       for (int i = 0; i < n; ++i)
         if ((flag[k0 + i] & kTypeMask) == static_cast<int>(ContactType::TypeI))
           st.damping[k0 + i] = Vec3(out.extra[0][i], out.extra[1][i], out.extra[2][i]);
-    // A pair out of range has forces and moments of exactly zero (no aggregate, binder or damping
-    // force): its sums change nothing, and skipping it would cost a branch the processor cannot guess.
-    const auto sum_run = [&](auto stress) {
-      for (int i = 0; i < n; ++i)
-        sums.add<stress()>(all_own, pa[k0 + i], pb[k0 + i], out.fb[0][i], out.fb[1][i], out.fb[2][i], out.ta[0][i],
-                           out.ta[1][i], out.ta[2][i], out.tb[0][i], out.tb[1][i], out.tb[2][i], out.ra[i] + out.rb[i],
-                           out.n[0][i], out.n[1][i], out.n[2][i]);
-    };
     if (stress_due)
-      sum_run(std::true_type{});
+      sum_lanes<true>(sums, all_own, pa + k0, pb + k0, n, out);
     else
-      sum_run(std::false_type{});
+      sum_lanes<false>(sums, all_own, pa + k0, pb + k0, n, out);
   }
   rows = sums.rows();
 }

@@ -290,16 +290,49 @@ TEST(ContactProny, LanesMatchTheScalarLoopWithTensionAndCohesion) {
 }
 TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([](Engine&) {}); }
 
-TEST(ContactProny, BitwiseForOneAndTwoThreads) {
+// A contact whose centre line turns over within one step: the vector lanes leave its branches as they
+// were and hand it to the general law, which projects them (docs/model.md §4.2); the same as the
+// scalar loop, bitwise, and the branches still sum to the binder force.
+TEST(ContactProny, ReversedNormalIsRedoneBitwise) {
+  std::vector<EngineState> ends;
+  for (bool lanes : {true, false}) {
+    Engine e = bench_engine(testing::overlapping_pair(), BenchMode::Prony);
+    e.set_damping(0, 0, false, false);
+    EngineTesting::set_vector_law(e, lanes);
+    e.set_velocity(1, Vec3(0, 0.2, 0.1), Vec3::Zero());  // m/s: the shear branches load
+    e.cycle(3);
+    EngineState st = e.capture();
+    ASSERT_EQ(st.c.size(), 1);
+    ASSERT_GT(st.c.state[0].fs_bind.norm(), 0);
+    testing::reverse_pair(st);
+    e.restore(st);
+    e.cycle(2);
+    ends.push_back(e.capture());
+  }
+  const Contacts &fast = ends[0].c, &slow = ends[1].c;
+  ASSERT_EQ(fast.size(), 1);
+  ASSERT_EQ(slow.size(), 1);
+  EXPECT_LT(fast.state[0].last_normal.x(), 0);  // the contact went on with the reversed normal
+  EXPECT_EQ(fast.state[0].fs_bind, slow.state[0].fs_bind);
+  EXPECT_EQ(fast.state[0].fn_bind, slow.state[0].fn_bind);
+  EXPECT_EQ(fast.history, slow.history);
+  EXPECT_GT(fast.state[0].fs_bind.norm(), 0);
+  EXPECT_EQ(ends[0].p.vel[1], ends[1].p.vel[1]);
+}
+
+// (each thread's pairs begin anywhere in a block of the history columns: its first run is part of one)
+TEST(ContactProny, BitwiseForOneTwoAndThreeThreads) {
   const long cycles = testing::kSanitized ? 40 : 1000;
   static const Packing p = testing::dense_packing(200);
   Engine one = bench_engine(p, BenchMode::Prony);
   one.cycle(cycles);
   ASSERT_GT(one.measure().n_type2, 0);
-  Engine two = bench_engine(p, BenchMode::Prony);
-  two.set_threads(2);
-  two.cycle(cycles);
-  EXPECT_TRUE(two.serialize() == one.serialize());
+  for (int threads : {2, 3}) {
+    Engine more = bench_engine(p, BenchMode::Prony);
+    more.set_threads(threads);
+    more.cycle(cycles);
+    EXPECT_TRUE(more.serialize() == one.serialize()) << threads << " threads";
+  }
 }
 
 // Δt = f·2·sqrt(m_min/k_max), k_max the larger of kn and the binder's instantaneous contact stiffness
