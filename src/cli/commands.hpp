@@ -15,6 +15,7 @@ void add_validate_command(CLI::App& app);                // validate
 void add_specimen_command(CLI::App& app);                // specimen GRADATION
 void add_lab_command(CLI::App& app);                     // lab dynamic-modulus | master-curve
 void add_lab_master_curve_command(CLI::App* lab);        // lab master-curve SPEC.sav
+void add_lab_flow_number_commands(CLI::App* lab);       // lab flow-number | creep SPEC.sav
 void add_sweep_command(CLI::App& app);                   // sweep SPEC (the Python module's runner)
 
 }  // namespace asbal::cli

@@ -111,6 +111,7 @@ void add_lab_command(CLI::App& app) {
   dm->add_option("--name", a->name, "file name stem")->capture_default_str();
   dm->callback([a] { run_dm(*a); });
   add_lab_master_curve_command(lab);
+  add_lab_flow_number_commands(lab);
 }
 
 }  // namespace asbal::cli
