@@ -1,6 +1,7 @@
 // asbal lab flow-number | creep: the repeated-load (AASHTO T 378 flow number) and static creep tests on a
 // saved specimen (src/lab/repeated_load.*, src/lab/creep.*).
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -44,9 +45,11 @@ void add_specimen_options(CLI::App* c, SpecimenArgs& a, lab::PulseSchedule* s, d
   if (s) {
     c->add_option("--load", s->load_s, "haversine pulse duration (s)")->capture_default_str();
     c->add_option("--rest", s->rest_s, "rest after each pulse (s)")->capture_default_str();
-    c->add_option("--steps-per-pulse", s->steps_per_load, "time steps in a pulse, at least (10-100000)")->capture_default_str();
+    c->add_option("--steps-per-pulse", s->steps_per_load, "time steps in a pulse (10-100000): dt = load/steps")->capture_default_str();
+    c->add_option("--step-fraction", s->step_fraction, "the quasi-static rule: dt as a fraction of the critical step, "
+                  "(0, 0.3]; the densities are set by it")->capture_default_str();
   }
-  c->add_option("--density-factor", *density, "every density x this (mass scaling; < 1 makes the test more quasi-static)")
+  c->add_option("--density-factor", *density, "every density x this (on top of the quasi-static rule's; < 1: more quasi-static)")
       ->capture_default_str();
   c->add_option("--kappa", ctl->kappa, "axial stress control: fraction of the error corrected a step, (0, 1]")->capture_default_str();
   c->add_option("--beta", ctl->beta, "axial stress control: weight of a step's drift in its estimate, [0, 1]")->capture_default_str();
@@ -98,8 +101,8 @@ void run_flow(FlowArgs& a) {
     const auto& c = p.cycles.back();
     if (!said) {
       said = true;
-      fmt::print("time step {:.4g} s ({} steps a cycle); axial stiffness over a step {} Pa; lowest specimen "
-                 "frequency about {:.3g} Hz against the pulse's {:.3g} Hz\n", p.dt, p.steps_per_cycle,
+      fmt::print("time step {:.4g} s ({} steps a cycle), densities x {:.4g}; axial stiffness over a step {} Pa; lowest "
+                 "specimen frequency about {:.3g} Hz against the pulse's {:.3g} Hz\n", p.dt, p.steps_per_cycle, p.density_factor,
                  sci(p.stiffness_Pa, 4), p.lowest_frequency_Hz, 1 / a.opt.schedule.load_s);
     }
     if (c.cycle % a.write_every == 0 || !p.stop_reason.empty()) {
@@ -107,6 +110,7 @@ void run_flow(FlowArgs& a) {
       fmt::print("cycle {:>5}  permanent strain {:.5f}  resilient {:.3g}  peak stress {}  error {} Pa  ({:.0f} s)\n",
                  c.cycle, c.permanent_strain, c.resilient_strain, sci(c.peak_stress_Pa, 4), sci(c.stress_error_Pa, 3),
                  wall());
+      std::fflush(stdout);
     }
   });
   write_file_atomic(base + ".csv", flow_csv(r));
@@ -117,7 +121,7 @@ void run_flow(FlowArgs& a) {
          {"temperature_C", a.binder.model_file.empty() ? json(nullptr) : json(a.binder.temperature_C)},
          {"deviator_Pa", a.opt.deviator_Pa}, {"confinement_Pa", a.opt.confinement_Pa}, {"contact_stress_Pa", a.opt.contact_Pa},
          {"load_s", a.opt.schedule.load_s}, {"rest_s", a.opt.schedule.rest_s}, {"dt_s", r.dt},
-         {"steps_per_cycle", r.steps_per_cycle}, {"density_factor", a.opt.schedule.density_factor},
+         {"steps_per_cycle", r.steps_per_cycle}, {"density_factor", r.density_factor},
          {"axial_stiffness_Pa", r.stiffness_Pa}, {"lowest_frequency_Hz", r.lowest_frequency_Hz},
          {"cycles", last.cycle}, {"stop", r.stop_reason}, {"final_permanent_strain", last.permanent_strain},
          {"permanent_strain_monotonic", monotonic}};

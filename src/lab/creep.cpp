@@ -20,6 +20,8 @@ CreepResult creep(dem::Engine& e, const CreepOptions& o) {
     throw std::invalid_argument(fmt::format("--max-dt {} s: expected a time step >= 0 (0: the specimen's)", o.max_dt_s));
   if (o.samples_per_decade < 1 || o.samples_per_decade > 1000)
     throw std::invalid_argument(fmt::format("--samples-per-decade {}: expected 1 to 1000", o.samples_per_decade));
+  if (!(o.density_factor > 0 && o.density_factor <= 1e6))
+    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", o.density_factor));
   apply_density_factor(e, o.density_factor);
   if (o.max_dt_s > 0 && e.time_step() > o.max_dt_s) e.set_fraction(e.settings().fraction * o.max_dt_s / e.time_step());
   CreepResult r;

@@ -7,6 +7,8 @@
 
 #include <fmt/core.h>
 
+#include "lab/dynamic_modulus.hpp"
+
 
 namespace asbal::lab {
 
@@ -24,8 +26,8 @@ double haversine(double t, double load_s, double deviator) {
 }
 
 void apply_density_factor(dem::Engine& e, double factor) {
-  if (!(factor > 0 && factor <= 1e6))
-    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", factor));
+  if (!(factor > 0 && std::isfinite(factor)))
+    throw std::invalid_argument(fmt::format("density factor {}: expected a positive factor", factor));
   if (factor == 1) return;
   for (int t = 1; t <= dem::kTypes; ++t)
     if (const double d = e.size_type(t).density; d > 0) e.set_density(t, d * factor);
@@ -38,13 +40,17 @@ PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s) {
     throw std::invalid_argument(fmt::format("--rest {} s: expected a rest in [0, 100] s", s.rest_s));
   if (s.steps_per_load < 10 || s.steps_per_load > 100000)
     throw std::invalid_argument(fmt::format("--steps-per-pulse {}: expected 10 to 100000", s.steps_per_load));
-  apply_density_factor(e, s.density_factor);
-  // The engine's time step, lowered (by its FRACTION) to an exact divisor of the pulse.
-  const double dt0 = e.time_step();
-  const long load = std::max<long>(s.steps_per_load, static_cast<long>(std::ceil(s.load_s / dt0)));
-  e.set_fraction(e.settings().fraction * (s.load_s / static_cast<double>(load)) / dt0);
+  if (!(s.density_factor > 0 && s.density_factor <= 1e6))
+    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", s.density_factor));
+  // The quasi-static rule of the dynamic-modulus test (lab/dynamic_modulus.hpp) at the pulse's frequency
+  // 1/t_load: Δt = t_load/N exactly, the densities at the lightest the step allows, × density_factor.
+  const QuasiStaticStep q = quasi_static_step(e, 1 / s.load_s, s.steps_per_load, s.step_fraction);
+  apply_density_factor(e, q.density_factor * s.density_factor);
+  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
+  const long load = s.steps_per_load;
   PulseSteps p;
   p.dt = e.time_step();
+  p.density_factor = q.density_factor * s.density_factor;
   p.load = load;
   p.rest = std::lround(s.rest_s / p.dt);
   if (static_cast<double>(load + p.rest) > 1e8)
@@ -89,6 +95,7 @@ RepeatedLoadResult repeated_load(dem::Engine& e, const RepeatedLoadOptions& o, c
   const PulseSteps ps = apply_schedule(e, o.schedule);
   RepeatedLoadResult r;
   r.dt = ps.dt;
+  r.density_factor = ps.density_factor;
   r.steps_per_cycle = ps.load + ps.rest;
   StressPath path(e, {o.schedule.control, o.confinement_Pa, o.lateral_control});
   r.stiffness_Pa = path.axial_stiffness();

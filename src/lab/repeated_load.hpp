@@ -18,8 +18,11 @@ namespace asbal::lab {
 
 struct PulseSchedule {
   double load_s = 0.1, rest_s = 0.9;    // haversine duration, rest (s)
-  int steps_per_load = 100;             // the time step is lowered to put at least this many in a pulse
-  double density_factor = 1;            // every size type's density × this (mass scaling; 1: as saved)
+  // The quasi-static rule (lab/dynamic_modulus.hpp, quasi_static_step, at the frequency 1/t_load):
+  // Δt = t_load/steps_per_load exactly, every density × the rule's factor × density_factor.
+  int steps_per_load = 100;
+  double step_fraction = 0.2;           // the rule's Δt as a fraction of the critical step
+  double density_factor = 1;
   StressControlOptions control;          // the axial stress control's (lab/stress_control.hpp)
 };
 
@@ -51,6 +54,7 @@ struct RepeatedLoadResult {
   std::vector<PulseCycle> cycles;
   std::string stop_reason;              // "cycles" or "strain"
   double dt = 0;                        // the time step used
+  double density_factor = 0;            // × the densities as saved: the quasi-static rule's × the option's
   long steps_per_cycle = 0;
   double stiffness_Pa = 0;              // the axial dσ33/dε33 over one step (the control's)
   double lowest_frequency_Hz = 0;       // estimate of the specimen's lowest mode: c/(2 L), c = sqrt(stiffness/ρ)
@@ -70,13 +74,13 @@ std::vector<double> permanent_strain_rate(const std::vector<PulseCycle>& cycles)
 // The haversine pulse at t within a cycle of the schedule: σd sin²(π t/t_load) for t < t_load, else 0.
 double haversine(double t, double load_s, double deviator);
 
-// Every size type's density × factor, (0, 1e6] (the radii, and so the time step, follow at the next cycle).
+// Every size type's density × factor (> 0; the particles' masses follow at the next cycle).
 void apply_density_factor(dem::Engine& e, double factor);
-// Checks a schedule (the option names as the command's); applies the density factor and the time step
-// (lowered to an exact divisor of t_load); returns the steps of a load and of a rest.
+// Checks a schedule (the option names as the command's); sets the densities and the time step by the
+// quasi-static rule; returns the steps of a load and of a rest.
 struct PulseSteps {
   long load = 0, rest = 0;
-  double dt = 0;
+  double dt = 0, density_factor = 0;  // the rule's × the option's
 };
 PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s);
 // The estimated lowest frequency of the specimen (Hz) from an axial stiffness: the cell's mass density.

@@ -23,7 +23,7 @@ namespace asbal::lab {
 
 struct StressControlOptions {
   double kappa = 0.5;   // (0, 1]
-  double beta = 0.1;    // [0, 1]; 0: no drift estimate
+  double beta = 0.5;    // [0, 1]; 0: no drift estimate
 };
 
 class NormalStressControl {
