@@ -2,6 +2,7 @@
 // saved specimen (src/lab/repeated_load.*, src/lab/creep.*).
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -104,6 +105,10 @@ void run_flow(FlowArgs& a) {
       fmt::print("time step {:.4g} s ({} steps a cycle), densities x {:.4g}; axial stiffness over a step {} Pa; lowest "
                  "specimen frequency about {:.3g} Hz against the pulse's {:.3g} Hz\n", p.dt, p.steps_per_cycle, p.density_factor,
                  sci(p.stiffness_Pa, 4), p.lowest_frequency_Hz, 1 / a.opt.schedule.load_s);
+      if (p.lowest_frequency_Hz < 3 / a.opt.schedule.load_s)
+        fmt::print(stderr, "warning: the specimen's lowest frequency (about {:.3g} Hz) is not well above the pulse's ({:.3g} "
+                   "Hz): inertia is part of the response; a lower --density-factor (x 1/4 doubles the frequency) or more "
+                   "--steps-per-pulse makes it more quasi-static\n", p.lowest_frequency_Hz, 1 / a.opt.schedule.load_s);
     }
     if (c.cycle % a.write_every == 0 || !p.stop_reason.empty()) {
       write_file_atomic(base + ".csv", flow_csv(p));  // whole rows so far: a stopped run keeps them
@@ -115,6 +120,8 @@ void run_flow(FlowArgs& a) {
   });
   write_file_atomic(base + ".csv", flow_csv(r));
   const auto& last = r.cycles.back();
+  const auto rates = lab::permanent_strain_rate(r.cycles);
+  const auto smallest_rate = static_cast<std::size_t>(std::min_element(rates.begin(), rates.end()) - rates.begin());
   bool monotonic = true;
   for (std::size_t i = 1; i < r.cycles.size(); ++i) monotonic = monotonic && r.cycles[i].permanent_strain >= r.cycles[i - 1].permanent_strain;
   json j{{"specimen", a.specimen}, {"test", "repeated load, flow number (AASHTO T 378 protocol)"}, {"binder", binder_note},
@@ -124,7 +131,8 @@ void run_flow(FlowArgs& a) {
          {"steps_per_cycle", r.steps_per_cycle}, {"density_factor", r.density_factor},
          {"axial_stiffness_Pa", r.stiffness_Pa}, {"lowest_frequency_Hz", r.lowest_frequency_Hz},
          {"cycles", last.cycle}, {"stop", r.stop_reason}, {"final_permanent_strain", last.permanent_strain},
-         {"permanent_strain_monotonic", monotonic}};
+         {"permanent_strain_monotonic", monotonic},
+         {"smallest_measured_rate_cycle", r.cycles[smallest_rate].cycle}};
   if (r.flow) {
     j["francken"] = {{"A", r.flow->fit.A}, {"B", r.flow->fit.B}, {"C", r.flow->fit.C}, {"D", r.flow->fit.D},
                      {"rms_strain", r.flow->rms}, {"model", "εp = A N^B + C (exp(D N) - 1)"}};
@@ -134,10 +142,9 @@ void run_flow(FlowArgs& a) {
   write_file_atomic(base + ".json", j.dump(2) + "\n");
   write_file_atomic(base + ".units.json", kFlowUnits.dump(2) + "\n");
 
-  std::vector<double> N, ep, fit, rate;
-  const auto rr = lab::permanent_strain_rate(r.cycles);
+  std::vector<double> N, ep, fit;
   for (std::size_t i = 0; i < r.cycles.size(); ++i) {
-    N.push_back(r.cycles[i].cycle), ep.push_back(r.cycles[i].permanent_strain), rate.push_back(rr[i]);
+    N.push_back(r.cycles[i].cycle), ep.push_back(r.cycles[i].permanent_strain);
     if (r.flow) fit.push_back(r.flow->fit.strain(r.cycles[i].cycle));
   }
   plot::Figure fig;
@@ -150,7 +157,7 @@ void run_flow(FlowArgs& a) {
   if (r.flow) top.add("Francken fit", N, fit);
   auto& bottom = fig.axes(1);
   bottom.xlabel = "cycles", bottom.ylabel = "strain rate (1/cycle)", bottom.yscale = plot::Scale::Log;
-  bottom.add("dεp/dN", N, rate, plot::Style::LineAndMarkers);
+  bottom.add("dεp/dN", N, rates, plot::Style::LineAndMarkers);
   if (r.flow) {
     std::vector<double> fr;
     for (double n : N) fr.push_back(r.flow->fit.rate(n));
@@ -163,8 +170,10 @@ void run_flow(FlowArgs& a) {
   if (r.flow) {
     const auto& f = r.flow->fit;
     fmt::print("Francken: A {} B {:.4f} C {} D {} (rms {}); flow number {}\n", sci(f.A, 4), f.B, sci(f.C, 4), sci(f.D, 4),
-               sci(r.flow->rms, 3), r.flow->flow_number ? fmt::format("{:.0f}", *r.flow->flow_number) : "none (no tertiary flow)");
+               sci(r.flow->rms, 3), r.flow->flow_number ? fmt::format("{:.1f}", *r.flow->flow_number) : "none (no tertiary flow)");
   }
+  fmt::print("smallest measured rate dεp/dN {} at cycle {}{}\n", sci(rates[smallest_rate], 4), r.cycles[smallest_rate].cycle,
+             smallest_rate + 1 == r.cycles.size() ? " (the last: the rate still falls, no tertiary flow measured)" : "");
   fmt::print("wrote {}.csv, .json, .units.json, .png, .svg\n", base);
 }
 

@@ -9,7 +9,6 @@
 
 #include "lab/dynamic_modulus.hpp"
 
-
 namespace asbal::lab {
 
 namespace {

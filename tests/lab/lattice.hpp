@@ -6,6 +6,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
 
 #include "dem/engine.hpp"
 
@@ -41,5 +45,16 @@ struct Lattice {
     return e;
   }
 };
+
+// run() must throw std::invalid_argument whose message names the option.
+template <class F>
+void expect_refused(F&& run, const std::string& option) {
+  try {
+    run();
+    ADD_FAILURE() << option << " accepted";
+  } catch (const std::invalid_argument& x) {
+    EXPECT_NE(std::string(x.what()).find(option), std::string::npos) << x.what();
+  }
+}
 
 }  // namespace asbal::testing

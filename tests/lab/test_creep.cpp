@@ -43,12 +43,7 @@ TEST(Creep, RefusesInputOutOfRangeNamingTheOption) {
   const asbal::testing::Lattice L;
   auto e = L.build(3, 1e-3);
   auto refuses = [&](lab::CreepOptions o, const std::string& option) {
-    try {
-      (void)lab::creep(e, o);
-      ADD_FAILURE() << option << " accepted";
-    } catch (const std::invalid_argument& x) {
-      EXPECT_NE(std::string(x.what()).find(option), std::string::npos) << x.what();
-    }
+    asbal::testing::expect_refused([&] { (void)lab::creep(e, o); }, option);
   };
   lab::CreepOptions o;
   o.stress_Pa = 0;

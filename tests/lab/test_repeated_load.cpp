@@ -128,12 +128,7 @@ TEST(RepeatedLoad, RefusesInputOutOfRangeNamingTheOption) {
   const asbal::testing::Lattice L;
   auto refuses = [&](lab::RepeatedLoadOptions o, const std::string& option) {
     auto e = L.build(3, 1e-3);
-    try {
-      (void)lab::repeated_load(e, o);
-      ADD_FAILURE() << option << " accepted";
-    } catch (const std::invalid_argument& x) {
-      EXPECT_NE(std::string(x.what()).find(option), std::string::npos) << x.what();
-    }
+    asbal::testing::expect_refused([&] { (void)lab::repeated_load(e, o); }, option);
   };
   lab::RepeatedLoadOptions o;
   o.deviator_Pa = -1;
@@ -156,4 +151,6 @@ TEST(RepeatedLoad, RefusesInputOutOfRangeNamingTheOption) {
   refuses(o, "--density-factor");
   o = {}, o.schedule.control.beta = 2;
   refuses(o, "--beta");
+  o = {}, o.schedule.step_fraction = 0.5;
+  refuses(o, "--step-fraction");
 }
