@@ -131,9 +131,9 @@ void run_dm(DmArgs& a) {
   if (b) fmt::print("binder {} ({}), mastic x {:g}\n", b->file, b->model.shift.describe(), b->mastic);
   const auto res = lab::run_schedule(e, b.get(), a.sched, [](const lab::SchedulePoint* p, const lab::InertiaCheck* c) {
     if (c)
-      fmt::print("inertia check {:g} C {:g} Hz: |E*| {} at the density factor, {} at twice it: change {:+.3f} % "
-                 "(phase {:.2f} / {:.2f} deg)\n",
-                 c->T_C, c->f_Hz, sci(c->E1_Pa, 5), sci(c->E2_Pa, 5), 100 * c->change(), c->phase1_deg, c->phase2_deg);
+      fmt::print("inertia check {:g} C {:g} Hz, {} steps a period: |E*| {} at the density factor, {} at twice it: "
+                 "change {:+.3f} % (phase {:.2f} / {:.2f} deg)\n",
+                 c->T_C, c->f_Hz, c->steps_per_period, sci(c->E1_Pa, 5), sci(c->E2_Pa, 5), 100 * c->change(), c->phase1_deg, c->phase2_deg);
     if (p)
       fmt::print("{:>6g} C {:>6g} Hz  |E*| {:>10}  phase {:>6.2f} deg  lateral rms {:.3g} Pa ({:.2f} % of the axial)  "
                  "{} cycles, dt {:.3g} s, density x {:.3g}\n",
@@ -158,14 +158,14 @@ void run_dm(DmArgs& a) {
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   for (const auto& c : res.checks)
     checks.push_back({{"temperature_C", std::isfinite(c.T_C) ? nlohmann::ordered_json(c.T_C) : nlohmann::ordered_json()},
-                      {"frequency_Hz", c.f_Hz}, {"E_star_Pa", c.E1_Pa}, {"E_star_Pa_density_x2", c.E2_Pa},
+                      {"frequency_Hz", c.f_Hz}, {"steps_per_period", c.steps_per_period}, {"E_star_Pa", c.E1_Pa}, {"E_star_Pa_density_x2", c.E2_Pa},
                       {"change", c.change()}, {"phase_deg", c.phase1_deg}, {"phase_deg_density_x2", c.phase2_deg}});
   const auto& t = a.sched.test;
   nlohmann::ordered_json j{{"specimen", a.specimen}, {"test", "dynamic modulus (AASHTO T 342 protocol, time domain)"},
                            {"binder_model", b ? b->file : ""}, {"mastic", a.binder.mastic},
                            {"strain_amplitude", t.strain_amplitude}, {"confinement_Pa", t.confinement_Pa},
                            {"steps_per_period", t.steps_per_period}, {"step_fraction", t.step_fraction}, {"damping", t.damping},
-                           {"binder_tension", a.tension}, {"threads", a.threads}, {"seconds", res.seconds},
+                           {"binder_tension", a.tension}, {"threads", a.threads}, {"seconds", res.seconds}, {"steps", res.steps},
                            {"inertia_checks", checks}, {"points", rows}};
   const Curves c = analyse(a, res, b.get(), j);
   j["units"] = {{"temperature_C", "C"}, {"frequency_Hz", "Hz"}, {"E_star_Pa", "Pa"}, {"phase_deg", "degrees (strain lags stress)"},
@@ -176,7 +176,8 @@ void run_dm(DmArgs& a) {
   write_file_atomic(base + ".json", j.dump(2) + "\n");
   write_file_atomic(base + ".units.json", j["units"].dump(2) + "\n");
   figures(base, res, c, b != nullptr);
-  fmt::print("{} points in {:.1f} s wall\n", res.points.size(), res.seconds);
+  fmt::print("{} points, {} time steps (the inertia checks' included) in {:.1f} s wall: {:.1f} steps/s\n",
+             res.points.size(), res.steps, res.seconds, static_cast<double>(res.steps) / res.seconds);
   fmt::print("wrote {0}.csv, .json, .units.json, .png, .svg, {0}_isotherms.png, .svg\n", base);
 }
 }  // namespace
@@ -195,12 +196,14 @@ void add_lab_command(CLI::App& app) {
                  "Prony binder model (JSON, asbal rheology binder-model) setting the binder at each temperature; "
                  "without it one pass over the frequencies with the specimen's binder as saved")
       ->check(CLI::ExistingFile);
-  dm->add_option("-T,--temperature,--temperatures", o.temperatures_C, "temperatures (C), with --binder-model")
+  dm->add_option("-T,--temperature,--temperatures", o.temperatures_C, "temperatures (C, a comma list), with --binder-model")
+      ->delimiter(',')
       ->capture_default_str();
   dm->add_option("--mastic", a->binder.mastic, "binder moduli x this (the stiffening by the fines)")->capture_default_str();
   dm->add_option("--Tref", a->Tref_C, "reference temperature (C) of the sigmoid's shifts (one of the temperatures)")
       ->capture_default_str();
-  dm->add_option("-f,--frequency", o.frequencies_Hz, "frequencies (Hz), run in the order given")->capture_default_str();
+  dm->add_option("-f,--frequency", o.frequencies_Hz, "frequencies (Hz, a comma list), run in the order given")
+      ->delimiter(',')->capture_default_str();
   dm->add_option("--cycles", o.cycles, "loading cycles at each frequency (0: T 342's 200, 200, 100, 20, 15, 15)")
       ->check(CLI::Range(0, 10000));
   dm->add_option("--fit-cycles", o.test.fit_cycles, "the last cycles fitted")->check(CLI::Range(1, 10000))->capture_default_str();
@@ -221,6 +224,11 @@ void add_lab_command(CLI::App& app) {
       ->capture_default_str();
   dm->add_option("--density-factor", o.test.density_factor,
                  "every density x this on top of the quasi-static rule's (the inertia check doubles it)")
+      ->capture_default_str();
+  dm->add_option("--inertia-tolerance", o.inertia_tolerance,
+                 "largest change of |E*| the check accepts; beyond it the temperature's steps per period double")
+      ->capture_default_str();
+  dm->add_option("--max-doublings", o.max_doublings, "doublings of the steps per period the check may make (0-4)")
       ->capture_default_str();
   dm->add_option("--inertia-check-cycles", o.inertia_check_cycles,
                  "cycles of each of the two runs of the inertia check at the first frequency of each temperature (0: none)")
