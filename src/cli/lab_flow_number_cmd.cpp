@@ -198,7 +198,7 @@ void run_creep(CreepArgs& a) {
   json j{{"specimen", a.specimen}, {"test", "static creep"}, {"binder", binder_note},
          {"temperature_C", a.binder.model_file.empty() ? json(nullptr) : json(a.binder.temperature_C)}, {"stress_Pa", a.opt.stress_Pa},
          {"confinement_Pa", a.opt.confinement_Pa}, {"duration_s", a.opt.duration_s}, {"dt_s", r.dt}, {"steps", r.steps},
-         {"density_factor", a.opt.density_factor}, {"axial_stiffness_Pa", r.stiffness_Pa},
+         {"density_factor", r.density_factor}, {"axial_stiffness_Pa", r.stiffness_Pa},
          {"lowest_frequency_Hz", r.lowest_frequency_Hz}, {"final_D_per_Pa", r.samples.back().compliance_per_Pa},
          {"units", units}};
   write_file_atomic(base + ".json", j.dump(2) + "\n");
@@ -243,7 +243,9 @@ void add_lab_flow_number_commands(CLI::App* lab) {
   cr->add_option("--stress", c->opt.stress_Pa, "axial stress σ0 above the confinement (Pa)")->capture_default_str();
   cr->add_option("--confinement", c->opt.confinement_Pa, "confining stress on all three axes (Pa)")->capture_default_str();
   cr->add_option("--duration", c->opt.duration_s, "test duration (s)")->capture_default_str();
-  cr->add_option("--max-dt", c->opt.max_dt_s, "largest time step (s); 0: the specimen's")->capture_default_str();
+  cr->add_option("--dt", c->opt.dt_s, "time step (s); the densities are set by the quasi-static rule")->capture_default_str();
+  cr->add_option("--step-fraction", c->opt.step_fraction, "the rule: dt as a fraction of the critical step, (0, 0.3]")
+      ->capture_default_str();
   cr->add_option("--samples-per-decade", c->opt.samples_per_decade, "samples per decade of time")->capture_default_str();
   cr->callback([c] { run_creep(*c); });
 }

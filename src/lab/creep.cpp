@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "lab/dynamic_modulus.hpp"
 #include "lab/repeated_load.hpp"
 
 namespace asbal::lab {
@@ -16,16 +17,18 @@ CreepResult creep(dem::Engine& e, const CreepOptions& o) {
     throw std::invalid_argument(fmt::format("--confinement {}: expected a finite stress >= 0 (Pa)", o.confinement_Pa));
   if (!(o.duration_s > 0 && o.duration_s <= 1e5))
     throw std::invalid_argument(fmt::format("--duration {} s: expected (0, 1e5] s", o.duration_s));
-  if (!(o.max_dt_s >= 0 && std::isfinite(o.max_dt_s)))
-    throw std::invalid_argument(fmt::format("--max-dt {} s: expected a time step >= 0 (0: the specimen's)", o.max_dt_s));
+  if (!(o.dt_s > 0 && o.dt_s <= o.duration_s))
+    throw std::invalid_argument(fmt::format("--dt {} s: expected a time step in (0, --duration]", o.dt_s));
   if (o.samples_per_decade < 1 || o.samples_per_decade > 1000)
     throw std::invalid_argument(fmt::format("--samples-per-decade {}: expected 1 to 1000", o.samples_per_decade));
   if (!(o.density_factor > 0 && o.density_factor <= 1e6))
     throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", o.density_factor));
-  apply_density_factor(e, o.density_factor);
-  if (o.max_dt_s > 0 && e.time_step() > o.max_dt_s) e.set_fraction(e.settings().fraction * o.max_dt_s / e.time_step());
+  const QuasiStaticStep q = quasi_static_step(e, 1 / o.dt_s, 1, o.step_fraction);
+  apply_density_factor(e, q.density_factor * o.density_factor);
+  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
   CreepResult r;
   r.dt = e.time_step();
+  r.density_factor = q.density_factor * o.density_factor;
   r.steps = std::lround(std::ceil(o.duration_s / r.dt));
   if (r.steps > 100000000)
     throw std::invalid_argument(fmt::format("--duration {} s at a time step of {:.3g} s: {} steps, more than 1e8",

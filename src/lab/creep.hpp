@@ -14,8 +14,11 @@ struct CreepOptions {
   double stress_Pa = 100e3;          // σ0
   double confinement_Pa = 0;         // σc
   double duration_s = 10;            // (0, 1e5]
-  double max_dt_s = 0;               // > 0: the time step lowered to at most this (s); 0: the engine's
-  double density_factor = 1;         // every size type's density × this (mass scaling)
+  // The quasi-static rule of the other tests (lab/dynamic_modulus.hpp): Δt = dt_s exactly, every density
+  // scaled so that it is step_fraction of the critical step, × density_factor.
+  double dt_s = 1e-3;
+  double step_fraction = 0.2;
+  double density_factor = 1;
   StressControlOptions control;       // the axial stress control's (lab/stress_control.hpp)
   bool lateral_control = true;       // hold the lateral stresses at σc
   int samples_per_decade = 10;       // 1..1000
@@ -32,6 +35,7 @@ struct CreepSample {
 struct CreepResult {
   std::vector<CreepSample> samples;  // at the first step, then samples_per_decade a decade, and the end
   double dt = 0;
+  double density_factor = 0;         // × the densities as saved: the rule's × the option's
   long steps = 0;
   double stiffness_Pa = 0, lowest_frequency_Hz = 0;  // as RepeatedLoadResult's
 };

@@ -21,12 +21,13 @@ NormalStressControl::NormalStressControl(int i, const StressControlOptions& o, d
                                          "contacts carrying load?)", i + 1, M));
 }
 
-double NormalStressControl::rate(const dem::Measurement& m, double T, double dt) {
+double NormalStressControl::rate(const dem::Measurement& m, double T, double dt, double max_rate) {
   // s = s_{k−2}; the last increment v_prev = M Δε_{k−1} is not yet seen.
   const double s = normal(m, i_);
   if (started_) drift_ += o_.beta * ((s - s_prev_ - v_prev2_) - drift_);
   const double predicted = s + v_prev_ + drift_;
-  const double v = (T - T_prev_) - drift_ + o_.kappa * (T_prev_ - predicted);
+  const double limit = max_rate * M_ * dt;
+  const double v = std::clamp((T - T_prev_) - drift_ + o_.kappa * (T_prev_ - predicted), -limit, limit);
   started_ = true;
   s_prev_ = s;
   v_prev2_ = v_prev_, v_prev_ = v;
@@ -44,7 +45,7 @@ const dem::Measurement& StressPath::step(dem::Engine& e, double axial) {
   const double limit = 0.5 * dem::kMaxStrainPerCycle / dt;
   double r[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i)
-    if (c_[i]) r[i] = std::clamp(c_[i]->rate(m_, -(o_.confinement_Pa + (i == 2 ? axial : 0)), dt), -limit, limit);
+    if (c_[i]) r[i] = c_[i]->rate(m_, -(o_.confinement_Pa + (i == 2 ? axial : 0)), dt, limit);
   e.set_grid(r[0], r[1], r[2], 0, 0, 0);
   e.cycle(1);
   m_ = e.measure();

@@ -32,8 +32,9 @@ class NormalStressControl {
   // stress the control starts from); stiffness M > 0 (stress unit).
   NormalStressControl(int component, const StressControlOptions& o, double stiffness, const dem::Measurement& m);
   // ė_ii for the next cycle, which takes the positions to stress target_next (tension positive), from the
-  // measurement after the last cycle; dt the time step.
-  double rate(const dem::Measurement& m, double target_next, double dt);
+  // measurement after the last cycle; dt the time step; |ė_ii| ≤ max_rate (the increment remembered is the
+  // one applied).
+  double rate(const dem::Measurement& m, double target_next, double dt, double max_rate);
   double stiffness() const { return M_; }
   // The target that the last measurement's stress corresponds to (the one given two calls before).
   double target_of_last_measurement() const { return T_prev2_; }
