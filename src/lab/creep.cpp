@@ -5,7 +5,6 @@
 
 #include <fmt/core.h>
 
-#include "lab/dynamic_modulus.hpp"
 #include "lab/repeated_load.hpp"
 
 namespace asbal::lab {
@@ -23,12 +22,9 @@ CreepResult creep(dem::Engine& e, const CreepOptions& o) {
     throw std::invalid_argument(fmt::format("--samples-per-decade {}: expected 1 to 1000", o.samples_per_decade));
   if (!(o.density_factor > 0 && o.density_factor <= 1e6))
     throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", o.density_factor));
-  const QuasiStaticStep q = quasi_static_step(e, 1 / o.dt_s, 1, o.step_fraction);
-  apply_density_factor(e, q.density_factor * o.density_factor);
-  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
   CreepResult r;
+  r.density_factor = apply_quasi_static_rule(e, 1 / o.dt_s, 1, o.step_fraction, o.density_factor);
   r.dt = e.time_step();
-  r.density_factor = q.density_factor * o.density_factor;
   r.steps = std::lround(std::ceil(o.duration_s / r.dt));
   if (r.steps > 100000000)
     throw std::invalid_argument(fmt::format("--duration {} s at a time step of {:.3g} s: {} steps, more than 1e8",

@@ -24,12 +24,13 @@ double haversine(double t, double load_s, double deviator) {
   return deviator * s * s;
 }
 
-void apply_density_factor(dem::Engine& e, double factor) {
-  if (!(factor > 0 && std::isfinite(factor)))
-    throw std::invalid_argument(fmt::format("density factor {}: expected a positive factor", factor));
-  if (factor == 1) return;
+double apply_quasi_static_rule(dem::Engine& e, double frequency_Hz, int steps, double step_fraction, double density_factor) {
+  const QuasiStaticStep q = quasi_static_step(e, frequency_Hz, steps, step_fraction);
+  const double factor = q.density_factor * density_factor;
   for (int t = 1; t <= dem::kTypes; ++t)
     if (const double d = e.size_type(t).density; d > 0) e.set_density(t, d * factor);
+  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
+  return factor;
 }
 
 PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s) {
@@ -43,13 +44,10 @@ PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s) {
     throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", s.density_factor));
   // The quasi-static rule of the dynamic-modulus test (lab/dynamic_modulus.hpp) at the pulse's frequency
   // 1/t_load: Δt = t_load/N exactly, the densities at the lightest the step allows, × density_factor.
-  const QuasiStaticStep q = quasi_static_step(e, 1 / s.load_s, s.steps_per_load, s.step_fraction);
-  apply_density_factor(e, q.density_factor * s.density_factor);
-  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
-  const long load = s.steps_per_load;
   PulseSteps p;
+  p.density_factor = apply_quasi_static_rule(e, 1 / s.load_s, s.steps_per_load, s.step_fraction, s.density_factor);
+  const long load = s.steps_per_load;
   p.dt = e.time_step();
-  p.density_factor = q.density_factor * s.density_factor;
   p.load = load;
   p.rest = std::lround(s.rest_s / p.dt);
   if (static_cast<double>(load + p.rest) > 1e8)
