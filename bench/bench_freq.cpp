@@ -2,14 +2,19 @@
 // contacts, coordination 6: BM_LinearResponse — one frequency by the direct complex solve
 // (freq::linear_response: assembly, one complex sparse LU, six solves, the stress sums);
 // BM_SweepT342 — the 30 points of the T 342 grid by the reduced-basis sweep (freq::sweep).
-// BM_SweepSpecimen — the T 342 grid on a saved specimen, ASBAL_FREQ_SPECIMEN=NAME.sav (skipped without).
-// Prints the unknowns, basis, factorisations.   bench_freq --benchmark_filter='/512$'   (the small ones)
+// BM_SweepSpecimen — the T 342 grid on a saved specimen, ASBAL_FREQ_SPECIMEN=NAME.sav (skipped without),
+// ASBAL_FREQ_SOLVER=direct|iterative|auto (default auto: direct up to 150,000 unknowns).
+// Prints the unknowns, basis, factorisations (iterative: preconditioners), conjugate-gradient
+// iterations, real solves and the process's peak resident memory (MB).   bench_freq --benchmark_filter='/512$'   (the small ones)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <numbers>
 
 #include <cstdlib>
+#include <string>
+
+#include <sys/resource.h>
 
 #include "deck/state_file.hpp"
 #include "freq/frequency_test.hpp"
@@ -61,6 +66,11 @@ void report(benchmark::State& state, const freq::SweepResult& r) {
   state.counters["factorisations"] = r.factorisations;
   state.counters["direct"] = r.direct_solves;
   state.counters["factor_s"] = r.seconds_factor;
+  state.counters["iterations"] = static_cast<double>(r.iterations);
+  state.counters["solves"] = r.solves;
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  state.counters["peak_MB"] = static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 void BM_SweepT342(benchmark::State& state) {
@@ -97,9 +107,13 @@ void BM_SweepSpecimen(benchmark::State& state) {
   dem::Engine e(1, 1, 1, 1, 1, 1);
   e.deserialize(deck::read_state_file(path).engine);
   e.set_binder_tension(true);
+  freq::FrequencyTest t;
+  const char* solver = std::getenv("ASBAL_FREQ_SOLVER");
+  const std::string how = solver ? solver : "auto";
+  t.sweep.solver = how == "direct" ? freq::SweepSolver::Direct : how == "iterative" ? freq::SweepSolver::Iterative : freq::SweepSolver::Auto;
   freq::FrequencyTestResult r;
   for (auto _ : state) {
-    r = freq::frequency_test(e, freq::FrequencyTest{});
+    r = freq::frequency_test(e, t);
     benchmark::DoNotOptimize(r.points);
   }
   report(state, r.sweep);

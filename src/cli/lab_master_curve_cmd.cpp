@@ -21,6 +21,7 @@ namespace asbal::cli {
 namespace {
 struct McArgs {
   std::string specimen, out = "out/lab", name = "master_curve", method = "frequency", binder_model, lateral = "free";
+  std::string solver = "auto";
   freq::FrequencyTest test;
   ShiftLawOptions shift;
   bool tension = true;
@@ -60,6 +61,9 @@ void run_mc(McArgs& a) {
     t.shift = a.shift.resolve(), shift_note = "AAB-1's (WLF above -11.6 C, Arrhenius below)";
   }
   t.lateral = a.lateral == "fixed" ? freq::Lateral::Fixed : freq::Lateral::Free;
+  t.sweep.solver = a.solver == "direct"      ? freq::SweepSolver::Direct
+                   : a.solver == "iterative" ? freq::SweepSolver::Iterative
+                                             : freq::SweepSolver::Auto;
   const auto st = deck::read_state_file(a.specimen);
   dem::Engine e(1, 1, 1, 1, 1, 1);
   e.deserialize(st.engine);
@@ -91,6 +95,8 @@ void run_mc(McArgs& a) {
                            {"initial_stress", t.initial_stress}, {"inertia", t.sweep.inertia}, {"binder_tension", a.tension},
                            {"solver", {{"unknowns", s.dofs}, {"rattlers", s.rattlers}, {"held", s.held}, {"basis", s.basis},
                                        {"factorisations", s.factorisations}, {"enrichments", s.enrichments},
+                                       {"shift_solver", s.iterative ? "iterative" : "direct"},
+                                       {"cg_iterations", s.iterations}, {"real_solves", s.solves},
                                        {"direct_solves", s.direct_solves}, {"tolerance", t.sweep.tolerance},
                                        {"seconds", s.seconds_total + r.seconds_linearise}}},
                            {"points", rows}};
@@ -151,8 +157,14 @@ void run_mc(McArgs& a) {
   if (!hx.empty()) top.add("Hirsch", hx, hy, plot::Style::Markers);
   fig.save(base + ".png");
   fig.save(base + ".svg");
-  fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} factorisations {:.2f} s, basis {}, {} direct)\n", r.points.size(),
-             s.seconds_total + r.seconds_linearise, r.seconds_linearise, s.factorisations, s.seconds_factor, s.basis, s.direct_solves);
+  if (s.iterative)
+    fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} shifts preconditioned {:.2f} s, {} real solves in {} conjugate-"
+               "gradient iterations {:.2f} s, basis {})\n", r.points.size(), s.seconds_total + r.seconds_linearise,
+               r.seconds_linearise, s.factorisations, s.seconds_factor, s.solves, s.iterations, s.seconds_solve, s.basis);
+  else
+    fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} factorisations {:.2f} s, basis {}, {} direct)\n", r.points.size(),
+               s.seconds_total + r.seconds_linearise, r.seconds_linearise, s.factorisations, s.seconds_factor, s.basis,
+               s.direct_solves);
   fmt::print("wrote {}.csv, .json, .units.json, .png, .svg\n", base);
 }
 }  // namespace
@@ -181,6 +193,10 @@ void add_lab_master_curve_command(CLI::App* lab) {
       ->check(CLI::Range(1e-14, 1e-2))->capture_default_str();
   mc->add_option("--shifts-per-decade", a->test.sweep.shifts_per_decade, "real shifts factored per decade of the binder modulus")
       ->check(CLI::Range(0.1, 10.0))->capture_default_str();
+  mc->add_option("--solver", a->solver,
+                 "the real shifted systems: direct (CHOLMOD), iterative (preconditioned conjugate gradients, memory linear "
+                 "in the size), auto (direct up to 150,000 unknowns)")
+      ->check(CLI::IsMember({"auto", "direct", "iterative"}))->capture_default_str();
   mc->add_flag("!--no-tension", a->tension, "keep ASBAL's no-tension rule for the binder (default: the bridge pulls)");
   mc->add_option("--out", a->out, "output directory")->capture_default_str();
   mc->add_option("--name", a->name, "file name stem")->capture_default_str();

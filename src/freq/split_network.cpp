@@ -117,6 +117,7 @@ System assemble(const SplitNetwork& net, bool mass) {
     mean /= std::max(n, 1);
     for (int i = 0; i < n; ++i) trip[t].emplace_back(i, i, kRegularisation * mean);
     K.setFromTriplets(trip[t].begin(), trip[t].end());
+    K.prune([](Eigen::Index, Eigen::Index, double v) { return v != 0.0; });  // the blocks of contacts without this term
   }
   return sys;
 }

@@ -1,75 +1,23 @@
 #include "freq/sweep.hpp"
 
+#include "freq/shifted_solver.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/SparseLU>
 #include <fmt/core.h>
 
 namespace asbal::freq {
 
 namespace {
+constexpr int kDirectUnknowns = 150000;  // above: the factor's fill (about 0.7 GB at 60,000) outgrows the memory
 using Mat = Eigen::MatrixXd;
 using CMat = Eigen::MatrixXcd;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// The real shifted matrices A(s) = K_agg + s Σ B_m, one factorisation held at a time.
-class ShiftedSolver {
- public:
-  ShiftedSolver(const System& sys, int models) : sys_(sys), models_(models) {
-    bsum_ = Eigen::SparseMatrix<double>(sys.dofs.n, sys.dofs.n);
-    for (int m = 0; m < models; ++m) bsum_ += sys.terms[static_cast<std::size_t>(1 + m)].K;
-    chol_.cholmod().print = 0;  // its failures are reported here, with what they mean
-  }
-  double shift() const { return shift_; }
-  // An indefinite shifted matrix (the initial-stress term of a pre-stressed network outweighing the
-  // contacts at a small binder modulus) is factored without that term from then on: the basis is then
-  // built from a nearby definite problem and the residual checks and enrichment do the rest.
-  void factor(double s, SweepResult& r) {
-    const auto t0 = Clock::now();
-    Eigen::SparseMatrix<double> A = sys_.terms[0].K + s * bsum_;
-    if (without_geometric_) A -= sys_.geometric;
-    if (!analysed_) chol_.analyzePattern(A), analysed_ = true;
-    chol_.factorize(A);
-    if (chol_.info() != Eigen::Success && !without_geometric_ && sys_.geometric.nonZeros() > 0) {
-      without_geometric_ = true;
-      r.definite_without_initial_stress = true;
-      A -= sys_.geometric;
-      chol_.factorize(A);
-    }
-    if (chol_.info() != Eigen::Success)
-      throw std::runtime_error(fmt::format(
-          "frequency sweep: the stiffness K_agg + {:.3g} B of {} unknowns is not positive definite (a pre-stressed "
-          "network whose initial-stress term outweighs its contacts, or a mechanism the regularisation cannot hold)",
-          s, sys_.dofs.n));
-    shift_ = s;
-    ++r.factorisations;
-    r.seconds_factor += since(t0);
-  }
-  Mat solve(const Mat& rhs) const { return chol_.solve(rhs); }
-  // u(s) and du/ds for the six unit strains at the factored shift.
-  // (exact at the shift only while the initial-stress term is in the factored matrix)
-  Mat pair() const {
-    Mat f = sys_.terms[0].F, f1 = Mat::Zero(sys_.dofs.n, 6);
-    for (int m = 0; m < models_; ++m) f1 += sys_.terms[static_cast<std::size_t>(1 + m)].F;
-    const Mat u = solve(f + shift_ * f1);
-    Mat out(sys_.dofs.n, 12);
-    out << u, solve(f1 - bsum_ * u);
-    return out;
-  }
-
- private:
-  const System& sys_;
-  int models_;
-  Eigen::SparseMatrix<double> bsum_;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> chol_;
-  bool analysed_ = false, without_geometric_ = false;
-  double shift_ = -1;
-};
 
 // Appends the part of W's columns not yet in V's span (twice-classical Gram–Schmidt, then within W).
 void extend(Mat& V, Mat W) {
@@ -211,16 +159,28 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     const int k = std::max(2, static_cast<int>(std::ceil(std::log10(hi / lo) * opt.shifts_per_decade)) + 1);
     for (int j = 0; j < k; ++j) shifts.push_back(lo * std::pow(hi / lo, static_cast<double>(j) / (k - 1)));
   }
-  ShiftedSolver solver(sys, net.models);
+  const bool iterative = opt.solver == SweepSolver::Iterative ||
+                         (opt.solver == SweepSolver::Auto && sys.dofs.n > kDirectUnknowns);
+  out.iterative = iterative;
+  const auto solver = ShiftedSolver::make(iterative ? ShiftedMethod::Iterative : ShiftedMethod::Direct, sys, net.models,
+                                          0.1 * opt.tolerance);
   Mat V(sys.dofs.n, 0);
+  Reduced red;
+  // the iterative solves start from the Galerkin solution of A(s) x = b in the basis so far
+  const ShiftedSolver::Guess guess = [&](double s, const Mat& b) -> Mat {
+    if (V.cols() == 0) return {};
+    project(sys, V, red);
+    Mat A = red.K[0];
+    for (int m = 0; m < net.models; ++m) A += s * red.K[static_cast<std::size_t>(1 + m)];
+    return V * A.ldlt().solve(V.transpose() * b);
+  };
   for (double s : shifts) {
-    solver.factor(s, out);
-    extend(V, solver.pair());
+    solver->prepare(s);
+    extend(V, solver->pair(guess));
   }
   // A point once within the tolerance keeps its solution; the others are solved again in each larger basis.
   std::vector<Evaluated> ev(np);
   std::vector<bool> done(np, false);
-  Reduced red;
   auto evaluate_open = [&] {
     project(sys, V, red);
     for (std::size_t i = 0; i < np; ++i) {
@@ -240,16 +200,18 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     ++out.enrichments;
     const double s = net.models ? size[worst] : 0.0;
     const bool near = std::any_of(shifts.begin(), shifts.end(), [&](double x) { return std::abs(x - s) <= 0.1 * s; });
-    if (std::abs(solver.shift() - s) > 0.1 * s || (net.models == 0 && solver.shift() != 0)) solver.factor(s, out);
+    if (std::abs(solver->shift() - s) > 0.1 * s || (net.models == 0 && solver->shift() != 0)) solver->prepare(s);
     // the preconditioned residuals of the open points this factorisation serves (the worst first, three at most)
     std::vector<Mat> blocks;
     for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
       if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
       Mat W(sys.dofs.n, 12);
-      W << solver.solve(ev[i].R.real()), solver.solve(ev[i].R.imag());
+      Mat Rr(sys.dofs.n, 12);
+      Rr << ev[i].R.real(), ev[i].R.imag();
+      W = solver->solve(Rr, guess);
       blocks.push_back(std::move(W));
     }
-    if (!near) shifts.push_back(s), blocks.push_back(solver.pair());
+    if (!near) shifts.push_back(s), blocks.push_back(solver->pair(guess));
     const auto before = V.cols();
     for (const auto& W : blocks) extend(V, W);
     if (V.cols() == before) break;  // nothing new: the basis cannot do better
@@ -257,6 +219,11 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   }
   for (std::size_t i = 0; i < np; ++i) {
     if (ev[i].residual > opt.tolerance || !std::isfinite(ev[i].residual)) {
+      if (iterative)  // a complex factorisation of this size is what the iterative solve is there to avoid
+        throw std::runtime_error(fmt::format(
+            "frequency sweep: point {} still has a relative residual of {:.3g} (tolerance {:.3g}) after {} enrichments of "
+            "the basis ({} vectors, {} unknowns, iterative solves); try more --shifts-per-decade",
+            i + 1, ev[i].residual, opt.tolerance, out.enrichments, V.cols(), sys.dofs.n));
       const auto c = coefficients(sys, points[i]);
       ev[i] = evaluate(sys, c, direct_solution(sys, c), net.volume);
       out.direct[i] = true;
@@ -269,6 +236,10 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     out.residual[i] = ev[i].residual;
   }
   out.basis = static_cast<int>(V.cols());
+  const ShiftedStats& st = solver->stats();
+  out.factorisations = st.factorisations, out.iterations = st.iterations, out.solves = st.solves;
+  out.definite_without_initial_stress = st.definite_without_initial_stress;
+  out.seconds_factor = st.seconds_factor, out.seconds_solve = st.seconds_solve;
   out.seconds_total = since(t0);
   return out;
 }

@@ -21,11 +21,17 @@ struct SweepPoint {
   std::vector<cplx> z;         // E*_m at the point, one per binder model
 };
 
+// Direct: CHOLMOD factorisations of the real shifts; Iterative: preconditioned conjugate gradients
+// (memory linear in n, freq/shifted_solver.hpp), no complex direct fallback; Auto: direct up to
+// 150,000 unknowns.
+enum class SweepSolver { Auto, Direct, Iterative };
+
 struct SweepOptions {
   double tolerance = 1e-6;     // relative residual each point must reach
   double shifts_per_decade = 0.75;
   int max_enrichments = 12;
   bool inertia = false;        // − ω² M
+  SweepSolver solver = SweepSolver::Auto;
 };
 
 struct SweepResult {
@@ -34,8 +40,11 @@ struct SweepResult {
   std::vector<bool> direct;    // solved by the direct fallback
   int rattlers = 0, held = 0, dofs = 0;
   int basis = 0, factorisations = 0, enrichments = 0, direct_solves = 0;
+  bool iterative = false;      // the shifts solved by conjugate gradients (factorisations: preconditioners built)
+  long iterations = 0;         // conjugate-gradient iterations, all right-hand sides at once
+  int solves = 0;              // real right-hand sides solved
   bool definite_without_initial_stress = false;  // the shifts were factored without the initial-stress term
-  double seconds_assembly = 0, seconds_factor = 0, seconds_total = 0;
+  double seconds_assembly = 0, seconds_factor = 0, seconds_solve = 0, seconds_total = 0;
 };
 
 // Throws std::runtime_error naming what is wrong for a network that has lost its skeleton (see

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "dem/engine.hpp"
+#include "dem/law/prony_element.hpp"
 #include "freq/split_network.hpp"
 #include "freq/sweep.hpp"
 
@@ -113,7 +114,8 @@ constexpr double R = 1.0, gap = 0.05, a = 2 * R + gap;
 const rheology::Burgers kBinder{1e6, 2e4, 5e5, 1e5};
 
 // Binder bridges only (Type II), tension kept; a small compression so that every bridge carries.
-dem::Engine bridges(int k) {
+// With `prony`, the bridges' binder is that series (normal; shear half of it) instead of kBinder.
+dem::Engine bridges(int k, const dem::PronyBinder* prony = nullptr) {
   dem::Engine e(k * a, k * a, k * a, 1, k * k * k, 1);
   e.set_radius(1, R);
   e.set_density(1, 1.0);
@@ -125,6 +127,7 @@ dem::Engine bridges(int k) {
   e.set_friction(1, 1, 0.5, 10.0);
   e.set_cohesion(1, 1, 0, 1e12, 0.1);
   e.set_binder_tension(true);
+  if (prony) e.set_binder_prony(1, 1, *prony, dem::scaled(*prony, 0.5));
   e.set_grid(-1e-6, -1e-6, -1e-6, 0, 0, 0);
   e.cycle(3);
   return e;
@@ -148,6 +151,59 @@ TEST(Sweep, EngineLatticeThroughTheLinearisationGivesTheAnalyticModulus) {
   const auto r = freq::sweep(net, pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const cplx E = 2 * R * kBinder.complex_modulus(pts[i].omega) / (a * a);
+    const auto u = freq::uniaxial(r.C[i]);
+    EXPECT_LT(std::abs(u.E - E) / std::abs(E), 1e-6) << i;
+    EXPECT_NEAR(u.phase_deg(), std::arg(E) * 180 / std::numbers::pi, 1e-6 * std::abs(std::arg(E) * 180 / std::numbers::pi)) << i;
+  }
+}
+
+TEST(Sweep, IterativeShiftSolvesMatchTheDirectSolveOverTheT342Grid) {
+  const auto net = random_network(4, 7);
+  const auto pts = grid();
+  freq::SweepOptions o;
+  o.solver = freq::SweepSolver::Iterative;
+  const auto r = freq::sweep(net, pts, o);
+  ASSERT_TRUE(r.iterative);
+  double worst = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto d = freq::linear_response(freq::network_at(net, pts[i].z));
+    worst = std::max(worst, relative(r.C[i], d.C));
+    EXPECT_LT(r.residual[i], 1e-6) << i;
+  }
+  std::printf("iterative sweep vs direct: largest relative difference of C %.2e; basis %d, %d shifts, %ld iterations\n",
+              worst, r.basis, r.factorisations, r.iterations);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(r.direct_solves, 0);
+  EXPECT_GT(r.iterations, 0);
+}
+
+// A Prony binder (four Maxwell branches and an equilibrium spring, contact units) in the split: the
+// lattice of bridges gives E* = 2R k*(ω)/a², k* the series' k_inf + Σ k_j iωτ_j/(1 + iωτ_j).
+TEST(Sweep, PronyBinderLatticeThroughTheLinearisationGivesTheAnalyticModulus) {
+  dem::PronyBinder p;
+  p.n = 4;
+  p.k = {4e6, 3e6, 2e6, 1e6};
+  p.tau = {1e-3, 1e-2, 1e-1, 1.0};
+  p.k_inf = 1e4;
+  auto e = bridges(3, &p);
+  const auto lin = e.linearise(2 * std::numbers::pi);
+  ASSERT_TRUE(lin.split);
+  ASSERT_EQ(lin.binders.size(), 1u);  // the shear series is half the normal one: the same shape
+  EXPECT_TRUE(lin.binders[0].prony);
+  ASSERT_EQ(lin.contacts.size(), 81u);
+  EXPECT_NEAR(lin.contacts[0].gn, p.instantaneous(), 1e-9 * p.instantaneous());
+  const auto net = freq::split_network(lin, false);
+  std::vector<freq::SweepPoint> pts;
+  const double log_a = 1.3;  // a temperature: every τ_j times a(T)
+  for (double f : {0.1, 1.0, 5.0, 25.0}) {
+    const double w = 2 * std::numbers::pi * f;
+    freq::SweepPoint q{w, {}};
+    for (const auto& b : lin.binders) q.z.push_back(b.complex_modulus(w * std::pow(10.0, log_a)));
+    pts.push_back(q);
+  }
+  const auto r = freq::sweep(net, pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const cplx E = 2 * R * dem::prony_stiffness(p, pts[i].omega * std::pow(10.0, log_a)) / (a * a);
     const auto u = freq::uniaxial(r.C[i]);
     EXPECT_LT(std::abs(u.E - E) / std::abs(E), 1e-6) << i;
     EXPECT_NEAR(u.phase_deg(), std::arg(E) * 180 / std::numbers::pi, 1e-6 * std::abs(std::arg(E) * 180 / std::numbers::pi)) << i;

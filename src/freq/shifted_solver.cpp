@@ -1,0 +1,216 @@
+#include "freq/shifted_solver.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <fmt/core.h>
+
+namespace asbal::freq {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Sparse = Eigen::SparseMatrix<double>;
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+Sparse nonzero(Sparse A) {
+  A.prune([](Eigen::Index, Eigen::Index, double v) { return v != 0.0; });
+  return A;
+}
+
+// Each sphere's own block of B (its translations and rotations together), the rest dropped.
+Sparse sphere_blocks(const Sparse& B, const Dofs& d) {
+  std::vector<int> owner(static_cast<std::size_t>(B.rows()), -1);
+  for (std::size_t i = 0; i < d.rot.size(); ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (d.rot[i] >= 0) owner[static_cast<std::size_t>(d.rot[i] + j)] = static_cast<int>(i);
+      if (d.trans[i] >= 0) owner[static_cast<std::size_t>(d.trans[i] + j)] = static_cast<int>(i);
+    }
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index k = 0; k < B.outerSize(); ++k)
+    for (Sparse::InnerIterator it(B, k); it; ++it)
+      if (owner[static_cast<std::size_t>(it.row())] == owner[static_cast<std::size_t>(it.col())])
+        t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+  Sparse D(B.rows(), B.cols());
+  D.setFromTriplets(t.begin(), t.end());
+  return D;
+}
+
+// Y = A X for all k columns in one pass over A (rows independent: the same sums for any thread count).
+void multiply(const RowSparse& A, const RowMat& X, RowMat& Y) {
+  const Eigen::Index n = A.rows(), k = X.cols();
+  Y.resize(n, k);
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+#pragma omp parallel for schedule(static) if (n > 50000)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double* y = Y.data() + i * k;
+    for (Eigen::Index c = 0; c < k; ++c) y[c] = 0;
+    for (int p = outer[i]; p < outer[i + 1]; ++p) {
+      const double v = val[p];
+      const double* x = X.data() + static_cast<Eigen::Index>(inner[p]) * k;
+      for (Eigen::Index c = 0; c < k; ++c) y[c] += v * x[c];
+    }
+  }
+}
+
+Eigen::VectorXd column_dots(const RowMat& X, const RowMat& Y) { return X.cwiseProduct(Y).colwise().sum().transpose(); }
+
+class DirectSolver final : public ShiftedSolver {
+ public:
+  DirectSolver(const System& sys, int models) : ShiftedSolver(sys, models) { chol_.cholmod().print = 0; }
+  void prepare(double s) override {
+    const auto t0 = Clock::now();
+    Sparse A = sys_.terms[0].K + s * bsum_;
+    if (without_geometric_) A -= sys_.geometric;
+    if (!analysed_) chol_.analyzePattern(A), analysed_ = true;
+    chol_.factorize(A);
+    if (chol_.info() != Eigen::Success && !without_geometric_ && sys_.geometric.nonZeros() > 0) {
+      without_geometric_ = stats_.definite_without_initial_stress = true;
+      A -= sys_.geometric;
+      chol_.factorize(A);
+    }
+    if (chol_.info() != Eigen::Success) not_definite(s);
+    shift_ = s;
+    ++stats_.factorisations;
+    stats_.seconds_factor += since(t0);
+  }
+  Mat solve(const Mat& rhs, const Guess&) override {
+    const auto t0 = Clock::now();
+    Mat x = chol_.solve(rhs);
+    stats_.solves += static_cast<int>(rhs.cols());
+    stats_.seconds_solve += since(t0);
+    return x;
+  }
+
+ private:
+  Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> chol_;
+  bool analysed_ = false;
+};
+
+class IterativeSolver final : public ShiftedSolver {
+ public:
+  IterativeSolver(const System& sys, int models, double tolerance)
+      : ShiftedSolver(sys, models), tol_(tolerance), blocks_(sphere_blocks(bsum_, sys.dofs)),
+        agg_(nonzero(sys.terms[0].K - sys.geometric)) {}
+  void prepare(double s) override {
+    const auto t0 = Clock::now();
+    shift_ = s;
+    build();
+    const Sparse P = agg_ + s * blocks_;
+    if (!analysed_) ldlt_.analyzePattern(P), analysed_ = true;
+    ldlt_.factorize(P);
+    if (ldlt_.info() != Eigen::Success) not_definite(s);
+    ++stats_.factorisations;
+    stats_.seconds_factor += since(t0);
+  }
+  Mat solve(const Mat& rhs, const Guess& guess) override {
+    const auto t0 = Clock::now();
+    Mat x = guess ? guess(shift_, rhs) : Mat();
+    if (x.rows() != rhs.rows() || x.cols() != rhs.cols()) x = Mat::Zero(rhs.rows(), rhs.cols());
+    Mat out;
+    while (!cg(rhs, x, out)) {  // negative curvature: indefinite with the initial-stress term
+      if (without_geometric_ || sys_.geometric.nonZeros() == 0) not_definite(shift_);
+      without_geometric_ = stats_.definite_without_initial_stress = true;
+      build();
+    }
+    stats_.solves += static_cast<int>(rhs.cols());
+    stats_.seconds_solve += since(t0);
+    return out;
+  }
+
+ private:
+  void build() {
+    Sparse A = sys_.terms[0].K + shift_ * bsum_;
+    if (without_geometric_) A -= sys_.geometric;
+    A_ = nonzero(std::move(A));
+  }
+  RowMat precondition(const RowMat& R) const { return ldlt_.solve(Mat(R)); }
+  // Conjugate gradients on every column at once; false at a direction of non-positive curvature.
+  bool cg(const Mat& rhs, const Mat& x0, Mat& out) {
+    const Eigen::Index k = rhs.cols();
+    RowMat X = x0, B = rhs, R, Q;
+    multiply(A_, X, Q);
+    R = B - Q;
+    const Eigen::VectorXd bnorm = column_dots(B, B).cwiseSqrt();
+    std::vector<bool> active(static_cast<std::size_t>(k));
+    auto update_active = [&] {
+      const Eigen::VectorXd rn = column_dots(R, R).cwiseSqrt();
+      bool any = false;
+      for (Eigen::Index c = 0; c < k; ++c) {
+        active[static_cast<std::size_t>(c)] = rn(c) > tol_ * bnorm(c);
+        any = any || active[static_cast<std::size_t>(c)];
+      }
+      return any;
+    };
+    RowMat Z = precondition(R), P = Z;
+    Eigen::VectorXd rz = column_dots(R, Z);
+    for (int it = 0; it < kMaxIterations && update_active(); ++it) {
+      for (Eigen::Index c = 0; c < k; ++c)
+        if (!active[static_cast<std::size_t>(c)]) P.col(c).setZero();
+      multiply(A_, P, Q);
+      ++stats_.iterations;
+      const Eigen::VectorXd pq = column_dots(P, Q);
+      Eigen::VectorXd alpha = Eigen::VectorXd::Zero(k);
+      for (Eigen::Index c = 0; c < k; ++c) {
+        if (!active[static_cast<std::size_t>(c)]) continue;
+        if (!(pq(c) > 0)) return false;
+        alpha(c) = rz(c) / pq(c);
+      }
+      X += P * alpha.asDiagonal();
+      R -= Q * alpha.asDiagonal();
+      Z = precondition(R);
+      const Eigen::VectorXd rz1 = column_dots(R, Z);
+      Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
+      for (Eigen::Index c = 0; c < k; ++c)
+        if (active[static_cast<std::size_t>(c)] && rz(c) != 0) beta(c) = rz1(c) / rz(c);
+      P = Z + P * beta.asDiagonal();
+      rz = rz1;
+    }
+    out = X;
+    return true;
+  }
+
+  static constexpr int kMaxIterations = 5000;  // the outer residual check judges what it reaches
+  double tol_;
+  Sparse blocks_, agg_;
+  RowSparse A_;
+  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt_;
+  bool analysed_ = false;
+};
+}  // namespace
+
+ShiftedSolver::ShiftedSolver(const System& sys, int models) : sys_(sys), models_(models) {
+  const int n = sys.dofs.n;
+  bsum_ = Sparse(n, n);
+  fsum_ = Mat::Zero(n, 6);
+  for (int m = 0; m < models; ++m) {
+    bsum_ += sys.terms[static_cast<std::size_t>(1 + m)].K;
+    fsum_ += sys.terms[static_cast<std::size_t>(1 + m)].F;
+  }
+}
+
+void ShiftedSolver::not_definite(double s) const {
+  throw std::runtime_error(fmt::format(
+      "frequency sweep: the stiffness K_agg + {:.3g} B of {} unknowns is not positive definite (a pre-stressed network "
+      "whose initial-stress term outweighs its contacts, or a mechanism the regularisation cannot hold)",
+      s, sys_.dofs.n));
+}
+
+ShiftedSolver::Mat ShiftedSolver::pair(const Guess& guess) {
+  const Mat u = solve(sys_.terms[0].F + shift_ * fsum_, guess);
+  Mat out(sys_.dofs.n, 12);
+  out << u, solve(fsum_ - bsum_ * u, guess);
+  return out;
+}
+
+std::unique_ptr<ShiftedSolver> ShiftedSolver::make(ShiftedMethod m, const System& sys, int models, double tolerance) {
+  if (m == ShiftedMethod::Direct) return std::make_unique<DirectSolver>(sys, models);
+  return std::make_unique<IterativeSolver>(sys, models, tolerance);
+}
+
+}  // namespace asbal::freq
