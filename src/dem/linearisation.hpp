@@ -6,16 +6,28 @@
 // function per binder model (the built-in law, exact Burgers integration), the stiffness is also split
 //   k*(ω) = k_aggregate + g · E*_m(ω),
 // k_aggregate real and frequency-independent, g a geometric factor (force/length per unit of the
-// model), E*_m the complex modulus of binders[m] — so that a solver can form K_agg + Σ_m E*_m(ω) B_m.
+// model), E*_m the complex modulus of binders[m] (a Burgers or a Prony binder's shape) — so that a solver can form K_agg + Σ_m E*_m(ω) B_m.
 #pragma once
 
 #include <complex>
 #include <vector>
 
+#include "dem/law/prony_element.hpp"
 #include "dem/vec3.hpp"
 #include "rheology/elements.hpp"
 
 namespace asbal::dem {
+
+// One binder model of the split: a Burgers element of Maxwell spring 1, or a Prony series of glassy
+// stiffness 1 (k_inf + Σ k_j = 1). Temperature scales its every time (dashpot, τ_j) alike.
+struct BinderShape {
+  bool prony = false;
+  rheology::Burgers burgers{};
+  PronyBinder series{};
+  std::complex<double> complex_modulus(double omega) const {
+    return prony ? prony_stiffness(series, omega) : burgers.complex_modulus(omega);
+  }
+};
 
 struct LinearisedContact {
   int a = 0, b = 0;                      // particles, a < b
@@ -42,7 +54,7 @@ struct Linearisation {
   std::vector<double> mass, inertia;     // per particle (the inertia term −ω² M)
   std::vector<LinearisedContact> contacts;  // the force-carrying ones with stiffness, in contact order
   bool split = false;                    // every contact's split holds (the built-in law, exact binder)
-  std::vector<rheology::Burgers> binders;  // the binder models, Maxwell spring 1: E*_m(ω) = binders[m].complex_modulus(ω)
+  std::vector<BinderShape> binders;      // the binder models: E*_m(ω) = binders[m].complex_modulus(ω)
 };
 
 }  // namespace asbal::dem

@@ -1,6 +1,6 @@
 // Engine::linearise: each force-carrying contact's complex stiffness about the current state, from the
 // law, and for the built-in law with exact binder integration its split into the aggregate part and
-// binder models (dem/linearisation.hpp).
+// binder models, Burgers or Prony (dem/linearisation.hpp).
 #include <cmath>
 #include <stdexcept>
 
@@ -12,26 +12,40 @@ namespace asbal::dem {
 
 namespace {
 
-// The binder constants as a model of Maxwell spring 1 times a factor (0 and no model when inactive).
+// A direction's binder as a model of unit scale times a factor (0 and no model when inactive): a Prony
+// series (which replaces the Burgers constants where active) over its glassy stiffness, or the Burgers
+// constants over their Maxwell spring.
 struct Shape {
-  rheology::Burgers unit{};
+  BinderShape unit{};
   double factor = 0;
 };
-Shape shape(const BinderConstants& b) {
+Shape shape(const BinderConstants& b, const PronyBinder& p) {
+  if (p.active()) {
+    const double g = p.instantaneous();
+    return {{true, {}, scaled(p, 1 / g)}, g};
+  }
   if (!b.active()) return {};
-  return {{1.0, b.Cm / b.Km, b.Kk / b.Km, b.Ck / b.Km}, b.Km};
+  return {{false, {1.0, b.Cm / b.Km, b.Kk / b.Km, b.Ck / b.Km}, {}}, b.Km};
 }
 
 bool same(double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)); }
+bool same(const BinderShape& x, const BinderShape& y) {
+  if (x.prony != y.prony) return false;
+  if (!x.prony) return same(x.burgers.eta1, y.burgers.eta1) && same(x.burgers.E2, y.burgers.E2) && same(x.burgers.eta2, y.burgers.eta2);
+  if (x.series.n != y.series.n || !same(x.series.k_inf, y.series.k_inf)) return false;
+  for (int j = 0; j < x.series.n; ++j)
+    if (!same(x.series.k[j], y.series.k[j]) || !same(x.series.tau[j], y.series.tau[j])) return false;
+  return true;
+}
 
-int model_of(std::vector<rheology::Burgers>& models, const rheology::Burgers& u) {
+int model_of(std::vector<BinderShape>& models, const BinderShape& u) {
   for (std::size_t m = 0; m < models.size(); ++m)
-    if (same(models[m].eta1, u.eta1) && same(models[m].E2, u.E2) && same(models[m].eta2, u.eta2)) return static_cast<int>(m);
+    if (same(models[m], u)) return static_cast<int>(m);
   models.push_back(u);
   return static_cast<int>(models.size()) - 1;
 }
 
-bool matches(std::complex<double> k, double agg, double g, int m, const std::vector<rheology::Burgers>& models,
+bool matches(std::complex<double> k, double agg, double g, int m, const std::vector<BinderShape>& models,
              double omega) {
   const std::complex<double> split = agg + (m < 0 ? 0.0 : g * models[static_cast<std::size_t>(m)].complex_modulus(omega));
   return std::abs(k - split) <= 1e-12 * std::max(std::abs(k), 1e-300);
@@ -91,11 +105,11 @@ Linearisation Engine::linearise(double omega) {
     lc.kn = k.normal, lc.kt = k.tangential;
     if (out.split) {
       PairConstants dry = pc;  // the aggregate part: the same law without its binder
-      dry.binder_n = {}, dry.binder_s = {};
+      dry.binder_n = {}, dry.binder_s = {}, dry.prony_n = {}, dry.prony_s = {};
       dry.prepared = {};
       const ContactStiffness agg = asbal_complex_stiffness(g, dry, out.dt, st, sliding, omega);
       lc.kn_agg = agg.normal.real(), lc.kt_agg = agg.tangential.real();
-      const Shape sn = shape(pc.binder_n), ss = shape(pc.binder_s);
+      const Shape sn = shape(pc.binder_n, pc.prony_n), ss = shape(pc.binder_s, pc.prony_s);
       if (there.normal != agg.normal && sn.factor > 0) lc.gn = sn.factor, lc.mn = model_of(out.binders, sn.unit);
       if (there.tangential != agg.tangential && ss.factor > 0) lc.gt = ss.factor, lc.mt = model_of(out.binders, ss.unit);
       out.split = matches(lc.kn, lc.kn_agg, lc.gn, lc.mn, out.binders, omega) &&
