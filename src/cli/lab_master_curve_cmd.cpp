@@ -1,5 +1,7 @@
 // asbal lab master-curve: |E*| and phase angle over temperatures and frequencies in the frequency
 // domain (src/freq/frequency_test.hpp), the sigmoid fit and the Hirsch curve (src/lab/master_curve.hpp).
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -9,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/rheology_binder.hpp"
 #include "cli/rheology_shift_options.hpp"
+#include "deck/post.hpp"
 #include "deck/state_file.hpp"
 #include "freq/frequency_test.hpp"
 #include "lab/master_curve.hpp"
@@ -25,6 +28,9 @@ struct McArgs {
   freq::FrequencyTest test;
   ShiftLawOptions shift;
   bool tension = true;
+  bool binder_at_temperature = false;
+  std::string compare;  // a lab dynamic-modulus CSV
+  double mastic = 1;
 };
 
 bool covers(const rheology::ShiftLaw& law, const std::vector<double>& temperatures_C, double Tref_C) {
@@ -57,11 +63,18 @@ void run_mc(McArgs& a) {
   dem::Engine e(1, 1, 1, 1, 1, 1);
   e.deserialize(st.engine);
   e.set_binder_tension(a.tension);
+  std::string binder_note = "the specimen's binder constants as saved, taken to hold at the reference";
+  if (a.binder_at_temperature) {  // as lab dynamic-modulus sets it; the shift law carries it to each temperature
+    if (!have_model) throw std::invalid_argument("--binder-at-temperature: give the binder model (--binder-model FILE)");
+    const auto b = lab::load_binder_for({a.binder_model, t.Tref_C, a.mastic}, t.temperatures_C);
+    binder_note = lab::set_binder_at(e, b, t.Tref_C);
+    t.shift = b.model.shift, shift_note = "of " + a.binder_model;
+  }
   const auto r = freq::frequency_test(e, t);
   const auto& s = r.sweep;
   fmt::print("specimen {}: {} particles, {} contacts with stiffness, {} rattlers, {} held, {} unknowns\n", a.specimen,
              e.particle_count(), r.contacts, s.rattlers, s.held, s.dofs);
-  fmt::print("shift law {}; reference {:g} C\n", shift_note, t.Tref_C);
+  fmt::print("shift law {}; reference {:g} C; {}\n", shift_note, t.Tref_C, binder_note);
   std::filesystem::create_directories(a.out);
   const auto base = (std::filesystem::path(a.out) / a.name).string();
   std::string csv = "temperature_C,frequency_Hz,log_shift,reduced_frequency_Hz,E_star_Pa,phase_deg,nu_real,nu_imag,residual,direct\n";
@@ -124,6 +137,25 @@ void run_mc(McArgs& a) {
                 {"nu", "-"}, {"residual", "relative, of the linear solve"}};
   write_file_atomic(base + ".json", j.dump(2) + "\n");
   write_file_atomic(base + ".units.json", j["units"].dump(2) + "\n");
+  // the time-domain test's points beside these: a table of both and their differences
+  std::vector<std::array<double, 4>> td;  // T, f, |E*|, phase of the matched rows
+  if (!a.compare.empty()) {
+    const auto cs = deck::read_csv_series(a.compare);
+    const auto &cT = cs.at("temperature_C", a.compare), &cf = cs.at("frequency_Hz", a.compare);
+    const auto &cE = cs.at("E_star_Pa", a.compare), &cp = cs.at("phase_deg", a.compare);
+    std::string cmp = "temperature_C,frequency_Hz,E_time_Pa,E_frequency_Pa,E_difference_pct,phase_time_deg,phase_frequency_deg,"
+                      "phase_difference_deg\n";
+    for (std::size_t k = 0; k < cs.rows(); ++k)
+      for (const auto& p : r.points) {
+        if (std::abs(p.T_C - cT[k]) > 1e-9 || std::abs(p.f_Hz - cf[k]) > 1e-9 * p.f_Hz) continue;
+        cmp += fmt::format("{},{},{},{},{:.3f},{},{},{:.3f}\n", p.T_C, p.f_Hz, cE[k], p.E_star_Pa, 100 * (p.E_star_Pa / cE[k] - 1),
+                           cp[k], p.phase_deg, p.phase_deg - cp[k]);
+        td.push_back({p.T_C, p.f_Hz * std::pow(10.0, p.log_shift), cE[k], cp[k]});
+      }
+    if (td.empty()) throw std::invalid_argument(fmt::format("--compare {}: no row at this run's temperatures and frequencies", a.compare));
+    write_file_atomic(base + "_compare.csv", cmp);
+    fmt::print("{} points beside {}: {}_compare.csv\n", td.size(), a.compare, base);
+  }
   plot::Figure fig;
   fig.title = "master curve (frequency domain)";
   fig.height = 800;
@@ -141,6 +173,12 @@ void run_mc(McArgs& a) {
     }
     top.add(fmt::format("{:g} C", t.temperatures_C[k]), x, y, plot::Style::Markers);
     bottom.add(fmt::format("{:g} C", t.temperatures_C[k]), x, ph, plot::Style::LineAndMarkers);
+  }
+  if (!td.empty()) {
+    std::vector<double> x, y, ph;
+    for (const auto& q : td) x.push_back(q[1]), y.push_back(q[2]), ph.push_back(q[3]);
+    top.add("time domain", x, y, plot::Style::Markers);
+    bottom.add("time domain", x, ph, plot::Style::Markers);
   }
   if (!fit_x.empty()) top.add("sigmoid", fit_x, fit_y, plot::Style::Line);
   if (!hx.empty()) top.add("Hirsch", hx, hy, plot::Style::Markers);
@@ -186,6 +224,14 @@ void add_lab_master_curve_command(CLI::App* lab) {
                  "the real shifted systems: direct (CHOLMOD), iterative (preconditioned conjugate gradients, memory linear "
                  "in the size), auto (direct up to 150,000 unknowns)")
       ->check(CLI::IsMember({"auto", "direct", "iterative"}))->capture_default_str();
+  mc->add_flag("--binder-at-temperature", a->binder_at_temperature,
+              "set the specimen's binder from --binder-model at --Tref (its Prony series, CONSTANTS FILM), as lab "
+              "dynamic-modulus does at each temperature; the model's shift law moves it to the others");
+  mc->add_option("--mastic", a->mastic, "with --binder-at-temperature: every binder modulus x this (the fines' stiffening)")
+      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+  mc->add_option("--compare", a->compare,
+                 "a lab dynamic-modulus CSV: its points in the figure and NAME_compare.csv (both methods, differences in % "
+                 "and degrees)")->check(CLI::ExistingFile);
   mc->add_flag("!--no-tension", a->tension, "keep ASBAL's no-tension rule for the binder (default: the bridge pulls)");
   mc->add_option("--out", a->out, "output directory")->capture_default_str();
   mc->add_option("--name", a->name, "file name stem")->capture_default_str();

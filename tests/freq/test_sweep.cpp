@@ -101,11 +101,15 @@ TEST(Sweep, TheInertiaTermLowersTheStiffnessAndEveryPointIsResolved) {
 TEST(Sweep, ANetworkThatLostItsContactsSaysHowManyParticlesFloat) {
   auto net = random_network(3, 1);
   for (auto& c : net.contacts) c.kn0 = c.kt0 = c.gn = c.gt = 0;
-  try {
-    (void)freq::sweep(net, grid());
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("all 27 particles float"));
+  for (auto solver : {freq::SweepSolver::Direct, freq::SweepSolver::Iterative}) {
+    freq::SweepOptions o;
+    o.solver = solver;
+    try {
+      (void)freq::sweep(net, grid(), o);
+      FAIL();
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("all 27 particles float"));
+    }
   }
 }
 
