@@ -1,7 +1,5 @@
 #include "freq/sweep.hpp"
 
-#include "freq/shifted_solver.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,8 @@
 
 #include <Eigen/SparseLU>
 #include <fmt/core.h>
+
+#include "freq/shifted_solver.hpp"
 
 namespace asbal::freq {
 
@@ -205,11 +205,9 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     std::vector<Mat> blocks;
     for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
       if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
-      Mat W(sys.dofs.n, 12);
-      Mat Rr(sys.dofs.n, 12);
-      Rr << ev[i].R.real(), ev[i].R.imag();
-      W = solver->solve(Rr, guess);
-      blocks.push_back(std::move(W));
+      Mat R(sys.dofs.n, 12);
+      R << ev[i].R.real(), ev[i].R.imag();
+      blocks.push_back(solver->solve(R, guess));
     }
     if (!near) shifts.push_back(s), blocks.push_back(solver->pair(guess));
     const auto before = V.cols();

@@ -1,7 +1,8 @@
 // The linear response at many frequencies (and temperatures) at once, by a reduced basis built from
 // real factorisations (docs/frequency-domain.md §3). With K(z) = K_agg + Σ_m z_m B_m (− ω² M):
 //   1. real shifts s_j > 0, log-spaced over the |z| the points need; each A_j = K_agg + s_j Σ B_m is
-//      symmetric positive definite and factored by CHOLMOD (supernodal, in the BLAS);
+//      symmetric positive definite and factored by CHOLMOD (supernodal, in the BLAS), or, for large
+//      networks, solved by preconditioned conjugate gradients (freq/shifted_solver.hpp);
 //   2. the six unit-strain solutions u(s_j) and their derivatives du/ds at each shift, orthonormalised
 //      into a real basis V;
 //   3. every point solved in the span of V (Galerkin: Vᵀ K(z) V y = Vᵀ f(z), dense, small), its
