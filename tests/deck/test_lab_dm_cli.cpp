@@ -21,10 +21,10 @@ const std::string kSrc = ASBAL_SOURCE_DIR;
 
 TEST(LabDynamicModulusCli, TwoTemperaturesWithTheInertiaCheckAndBadInput) {
   const auto d = asbal::testing::scratch("lab_dm");
-  auto r = run_cli("specimen " + kSrc + "/data/gradations/dense_12.5mm.csv -n 700 --strain-per-cycle 2e-4 --rest-cycles 200 --out " +
-                   d.string() + " --name s");
-  ASSERT_EQ(r.rc, 0) << r.err;
-  const std::string spec = (d / "s.sav").string(), wlf = kSrc + "/data/aab1_binder_model_wlf.json";
+  const std::string spec = asbal::testing::small_specimen(d);
+  ASSERT_FALSE(spec.empty());
+  asbal::testing::Run r;
+  const std::string wlf = kSrc + "/data/aab1_binder_model_wlf.json";
   const std::string common = " --out " + d.string() + " --cycles 2 --fit-cycles 1 --inertia-check-cycles 2 -f 10";
   r = run_cli("lab dynamic-modulus " + spec + " --binder-model " + kSrc + "/data/aab1_binder_model.json -T -10" + common);
   EXPECT_NE(r.rc, 0);

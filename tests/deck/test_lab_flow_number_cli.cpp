@@ -28,10 +28,10 @@ int lines(const std::string& s) {
 
 TEST(LabFlowNumberCli, PulsesAndCreepAt50CAndBadInput) {
   const auto d = asbal::testing::scratch("lab_fn");
-  auto r = run_cli("specimen " + kSrc + "/data/gradations/dense_12.5mm.csv -n 700 --strain-per-cycle 2e-4 --rest-cycles 200 --out " +
-                   d.string() + " --name s");
-  ASSERT_EQ(r.rc, 0) << r.err;
-  const std::string spec = (d / "s.sav").string(), binder = " --binder-model " + kSrc + "/data/aab1_binder_model_wlf.json -T 50";
+  const std::string spec = asbal::testing::small_specimen(d);
+  ASSERT_FALSE(spec.empty());
+  asbal::testing::Run r;
+  const std::string binder = " --binder-model " + kSrc + "/data/aab1_binder_model_wlf.json -T 50";
   const std::string out = " --out " + d.string();
   {
     std::ofstream f(d / "flow_number.csv");

@@ -45,4 +45,15 @@ inline Run run_cli(const std::string& args, const std::string& tag = "cli") {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "stdout"), slurp(d / "stderr")};
 }
 
+// `asbal specimen` of the shipped 12.5 mm gradation, 700 spheres, compacted briskly, saved as
+// DIR/s.sav: the lab commands' tests start from it. Returns the .sav path (empty on failure, with the
+// program's error in a test failure).
+inline std::string small_specimen(const std::filesystem::path& dir) {
+  const Run r = run_cli("specimen " + std::string(ASBAL_SOURCE_DIR) +
+                        "/data/gradations/dense_12.5mm.csv -n 700 --strain-per-cycle 2e-4 --rest-cycles 200 --out " +
+                        dir.string() + " --name s");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  return r.rc == 0 ? (dir / "s.sav").string() : std::string();
+}
+
 }  // namespace asbal::testing
