@@ -53,6 +53,10 @@ struct Interpreter::Session {
     return *engine;
   }
   std::string path(const std::string& ext) const { return opt.out_dir + "/" + opt.name + ext; }
+  void warn(const std::string& w) {  // a run-time warning: the log, and stderr unless quiet
+    log->line("warning: " + w);
+    if (!opt.quiet) std::fprintf(stderr, "asbal: warning: %s\n", w.c_str());
+  }
   std::string resolve(const std::string& file) const {
     if (opt.plain_file_names && (file.find('/') != std::string::npos || file == ".." || file == "."))
       throw std::invalid_argument(fmt::format("'{}': expected a plain file name (this run keeps its files in {})",
@@ -219,15 +223,26 @@ void print_progress(S& s, long cycle_now, long deck_done) {
 // ends with a run of kPinnedCycles or more.
 constexpr long kPinnedCycles = 1000;
 void warn_pinned_servo(S& s, const Command& c) {
-  const dem::Engine::ServoClip clip = s.eng().servo_clip();
+  const dem::ServoClip clip = s.eng().servo_clip();
   if (s.servo_warned || clip.cycles < kPinnedCycles) return;
   s.servo_warned = true;
-  const std::string w = fmt::format(
+  s.warn(fmt::format(
       "line {}: the servo has held the rate for {} at its clip (GAIN edmax {:g}) for the last {} cycles, so the "
       "stress is {:g} from its target: the target is not held (raise edmax or the gain, or slow the test)",
-      c.line, clip.target, s.eng().settings().edmax, clip.cycles, clip.error);
-  s.log->line("warning: " + w);
-  if (!s.opt.quiet) std::fprintf(stderr, "asbal: warning: %s\n", w.c_str());
+      c.line, clip.target, s.eng().settings().edmax, clip.cycles, clip.error));
+}
+
+// A binder that makes the 1995 step unsafe (docs/model.md §6): said once a run, at its first CYCLE.
+void warn_unsafe_step(S& s, const Command& c) {
+  if (s.time_step_warned) return;
+  const dem::Engine::TimeStepCheck step = s.eng().time_step_check();
+  if (!step.unsafe) return;
+  s.time_step_warned = true;
+  s.warn(fmt::format(
+      "line {}: the binder's instantaneous stiffness {:g} is {:.3g} times the step's k_max {:g}, so the step is "
+      "{:.3g} of its critical one (FRACTION {:g}), above the safe {:.3g}: give TIMESTEP TOTAL or a smaller FRACTION",
+      c.line, step.k_total, step.k_total / step.k_max, step.k_max, step.effective_fraction, step.fraction,
+      step.safe_fraction));
 }
 
 void do_cycle(S& s, const Command& c) {
@@ -241,19 +256,7 @@ void do_cycle(S& s, const Command& c) {
     else if (v.key == "S1MS2") t.s1ms2 = v.value;
   }
   long n = c.integer(0);
-  if (!s.time_step_warned) {
-    const dem::Engine::TimeStepCheck step = e.time_step_check();
-    if (step.unsafe) {
-      s.time_step_warned = true;
-      const std::string w = fmt::format(
-          "line {}: the binder's instantaneous stiffness {:g} is {:.3g} times the step's k_max {:g}, so the step is "
-          "{:.3g} of its critical one (FRACTION {:g}), above the safe {:.3g}: give TIMESTEP TOTAL or a smaller FRACTION",
-          c.line, step.k_total, step.k_total / step.k_max, step.k_max, step.effective_fraction, step.fraction,
-          step.safe_fraction);
-      s.log->line("warning: " + w);
-      if (!s.opt.quiet) std::fprintf(stderr, "asbal: warning: %s\n", w.c_str());
-    }
-  }
+  warn_unsafe_step(s, c);
   auto t0 = Clock::now();
   const long start_cycle = e.cycle_count(), deck_before = s.cycles_done;
   dem::Engine::Progress progress;

@@ -282,7 +282,7 @@ void Engine::zero_strains() { impl_->s.strain = {0, 0, 0}; }
 
 double Engine::time_step() const { return impl_->dt(); }
 Engine::TimeStepCheck Engine::time_step_check() const { return impl_->time_step_check(); }
-Engine::ServoClip Engine::servo_clip() const { return impl_->servo_clip; }
+ServoClip Engine::servo_clip() const { return impl_->servo_clip; }
 
 void Engine::Impl::step(double dt, const ServoTargets& targets) {
   stress_due = record || targets.any();

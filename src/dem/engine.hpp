@@ -54,7 +54,7 @@ struct ServoTargets {
 // A servo pinned at its clip: the consecutive cycles, up to the last one, in which a servo-controlled
 // rate was held at ±edmax (0: the last cycle's rates were within it), the target it was held for
 // ("S0", "S11", ...), and that target's stress error (target − stress) at the last cycle.
-struct ServoClipRun {
+struct ServoClip {
   long cycles = 0;
   const char* target = "";
   double error = 0;
@@ -211,7 +211,6 @@ class Engine {
     bool unsafe = false;
   };
   TimeStepCheck time_step_check() const;
-  using ServoClip = ServoClipRun;
   ServoClip servo_clip() const;  // (not part of the state: a RESTART starts it at 0)
 
   void plot_save();                            // PLOT SAVE: reference for displacements, rotations

@@ -135,7 +135,7 @@ struct Engine::Impl {
   CellGeom next_cell(double dt) const;  // motion.cpp: the cell after this step
   void move(double dt);              // motion.cpp: velocities, positions, cell, guards
   void servo(const ServoTargets& t); // servo.cpp
-  Engine::ServoClip servo_clip;      // servo(): the run of cycles a servo rate has sat at edmax
+  ServoClip servo_clip;      // servo(): the run of cycles a servo rate has sat at edmax
   void add_particle(const Vec3& x, int isize, int isurf);  // generation.cpp
 };
 
