@@ -49,9 +49,9 @@ inline bool prepared_prony(const PairConstants& c, double dt) {
   return c.prepared.dt == dt && law::same_terms(c.prepared.pn, c.prony_n) && law::same_terms(c.prepared.ps, c.prony_s);
 }
 inline void prony_elements(const law::PronyStep& en, const law::PronyStep& es, double vn, const Vec3& vt,
-                           ContactState& s, double* h, long stride) {
-  law::prony_elements(en, es, vn, vt.x(), vt.y(), vt.z(), h, stride, s.fn_bind, s.fs_bind.x(), s.fs_bind.y(),
-                      s.fs_bind.z());
+                           const Vec3& n, ContactState& s, double* h, long stride) {
+  law::prony_elements(en, es, vn, vt.x(), vt.y(), vt.z(), n.x(), n.y(), n.z(), h, stride, s.fn_bind, s.fs_bind.x(),
+                      s.fs_bind.y(), s.fs_bind.z());
 }
 
 inline void clear_binder(ContactState& s) {
@@ -105,7 +105,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   using namespace law_detail;
   LawForces r;
   const int pn = prony ? c.prony_n.branches() : 0, ps = prony ? c.prony_s.branches() : 0;
-  const int pw = pn + 3 * ps;  // (the Prony columns in use)
+  const int pw = law::prony_width(pn, ps);  // (the Prony columns in use)
   if (g.gap > c.lmin) {
     s = ContactState{};
     law::clear_branches(prony, pw, stride);
@@ -123,7 +123,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     if constexpr (Binder) {
       turn_history(turn, flipped, s.fs_bind);
       turn_history(turn, flipped, s.uk_s);
-      if (ps > 0) law::turn_branches(turn, flipped, prony + pn * stride, ps, stride);
+      if (ps > 0) law::turn_branches(turn, flipped, o.x(), o.y(), o.z(), prony + pn * stride, ps, stride);
     }
   }
   s.last_normal = n;
@@ -163,9 +163,10 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
                       vt, s);
     if (pw > 0) {
       if (prepared || prepared_prony(c, dt))
-        prony_elements(c.prepared.prony_n, c.prepared.prony_s, vn, vt, s, prony, stride);
+        prony_elements(c.prepared.prony_n, c.prepared.prony_s, vn, vt, n, s, prony, stride);
       else
-        prony_elements(law::prony_step(c.prony_n, dt), law::prony_step(c.prony_s, dt), vn, vt, s, prony, stride);
+        prony_elements(law::prony_step(c.prony_n, dt), law::prony_step(c.prony_s, dt), vn, vt, n, s, prony,
+                       stride);
     }
     if (c.bond_strength > 0) bond(c, g, s, prony, pw, stride);
     r.fn = s.fn_agg + s.fn_bind;
@@ -174,7 +175,7 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
   }
   if (law::tension_cut(r.fn, c.binder_tension ? 0.0 : 1.0)) {
     clear_forces(s);
-    law::clear_branches(prony, pw, stride);
+    law::cut_branches(prony, pn, ps, stride);
     r.fn = 0;
     return r;
   }
@@ -187,14 +188,14 @@ inline LawForces asbal_forces(const ContactGeometry& g, double vn, const Vec3& v
     r.sliding = slip.sliding(r.fn, 1.0) != 0;
     s.fs_agg.setZero();
     s.fs_bind.setZero();
-    law::slip_branches(prony + pn * stride, 3 * ps, true, 0.0, stride);
+    law::slip_branches(prony + pn * stride, ps, true, 0.0, stride);
     fs.setZero();
   } else if (slip.scale != 0) {
     slip.set_ratio();
     for (int i = 0; i < 3; ++i) s.fs_agg[i] = slip.slid(s.fs_agg[i]);
     if constexpr (Binder) {
       for (int i = 0; i < 3; ++i) s.fs_bind[i] = slip.slid(s.fs_bind[i]);
-      law::slip_branches(prony + pn * stride, 3 * ps, false, slip.ratio, stride);  // (as slid() scales)
+      law::slip_branches(prony + pn * stride, ps, false, slip.ratio, stride);  // (as slid() scales)
       fs = s.fs_agg + s.fs_bind;
     } else {
       fs = s.fs_agg;

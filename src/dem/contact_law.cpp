@@ -13,6 +13,9 @@ namespace {
 class AsbalLaw final : public ContactLaw {
  public:
   std::string name() const override { return "asbal"; }
+  // 2: the Prony shear branches in a tangent frame with a common factor (law/prony_branches.hpp);
+  // 1: as three components each (a state of version 1 is read only without Prony columns)
+  int history_version() const override { return 2; }
   ContactResult update(const ContactGeometry& g, const PairConstants& c, double dt, ContactState& s) const override {
     return asbal_update(g, c, dt, s);
   }
@@ -76,7 +79,7 @@ void prepare(PairConstants& c, double dt) {
   c.prepared.prony_s = law::prony_step(c.prony_s, dt);
 }
 
-int prony_columns(const LawConstants& c) { return c.prony_n.branches() + 3 * c.prony_s.branches(); }
+int prony_columns(const LawConstants& c) { return law::prony_width(c.prony_n.branches(), c.prony_s.branches()); }
 
 std::vector<std::string> prony_column_names(int w) {
   std::vector<std::string> names;

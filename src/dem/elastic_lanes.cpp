@@ -70,7 +70,9 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     const double last = out.last[i];
     const double ox = NX[i], oy = NY[i], oz = NZ[i];
     const double sx = FX[i], sy = FY[i], sz = FZ[i];
-    const law::Turn turning(ox, oy, oz, nx, ny, nz);
+    // (the Prony branches' pass made the same turn: its 1/(1 + o·n) kept)
+    const law::Turn turning = prony ? law::Turn::of(out.prony.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz)
+                                    : law::Turn(ox, oy, oz, nx, ny, nz);
     double rx = sx, ry = sy, rz = sz;
     turning.apply(rx, ry, rz);
     const bool turn = (last != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
@@ -216,7 +218,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
 
 // The Prony branches of a run, column by column across its lanes (a run lies within one block of the
 // store's history columns: history_index), as asbal_forces steps them: a new contact's zeroed, a
-// contact out of Lmin cleared, the shear branches turned with the normal, all advanced; their sums
+// contact out of Lmin cleared, the shear frame turned with the normal, all advanced; their sums
 // to out.pg for the law's pass. A lane out of range is left zero (its history is not read: it is a
 // new contact when it comes back); Kept: some lane is to be redone, and keeps its branches as they
 // were, for the redo.
@@ -225,7 +227,7 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
                                                           ElasticLaneOutput& out) {
   const law::PronyStep& en = *in.prony_n;
   const law::PronyStep& es = *in.prony_s;
-  const int pn = en.m, ps = es.m, w = pn + 3 * ps;  // (= in.prony_width: one pair type)
+  const int pn = en.m, ps = es.m, w = law::prony_width(pn, ps);  // (= in.prony_width: one pair type)
   double* const H = in.prony + history_index(k0, in.prony_width);  // column c of lane i at H[c·kLanes + i]
   const double lmin = in.lmin;
   ElasticLaneOutput::Prony& p = out.prony;
@@ -245,12 +247,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     p.live[i] = act & !(dist - (ra + rb) > lmin) ? 1.0 : 0.0;
     p.fresh[i] = act & (last == 0) ? 1.0 : 0.0;
     fresh = std::max(fresh, p.fresh[i]);
-    const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
-    const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
-    p.turn[i] = (last != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz) ? 1.0 : 0.0;
-    const law::Turn t(ox, oy, oz, nx, ny, nz);
-    p.t[0][i] = t.inv1, p.t[1][i] = t.sx, p.t[2][i] = t.sy, p.t[3][i] = t.sz;
-    for (int c = 0; c < 4; ++c)
+    p.inv1[i] = law::Turn(in.nx[k0 + i], in.ny[k0 + i], in.nz[k0 + i], out.n[0][i], out.n[1][i], out.n[2][i]).inv1;
+    for (int c = 0; c < 3; ++c)
       for (int q = 0; q < 4; ++q) p.sum[c][q][i] = 0;
   }
   if (fresh != 0)  // (a few lanes a run at most: new contacts)
@@ -270,75 +268,92 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
       s[i] += g;
     }
   }
-  for (int j = 0; j < ps; ++j) {
-    double* const hx = H + (pn + j) * kLanes;
-    double* const hy = hx + ps * kLanes;
-    double* const hz = hy + ps * kLanes;
-    const int q = law::prony_partial(j);
-    fetch(pn + j);
-    fetch(pn + ps + j);
-    fetch(pn + 2 * ps + j);
+  if (ps > 0) {
+    // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
+    double* const ex = H + pn * kLanes;
+    double* const ey = ex + kLanes;
+    double* const ez = ey + kLanes;
+    double* const sf = H + (pn + law::kFactor) * kLanes;
+    for (int c = 0; c <= law::kFactor; ++c) fetch(pn + c);
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
-      const double x0 = hx[i], y0 = hy[i], z0 = hz[i];
+      const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
+      const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+      const bool turned = (out.last[i] != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
+      const double x0 = ex[i], y0 = ey[i], z0 = ez[i], s0 = sf[i];
       double x = x0, y = y0, z = z0;
-      law::Turn::of(p.t[0][i], p.t[1][i], p.t[2][i], p.t[3][i], out.n[0][i], out.n[1][i], out.n[2][i])
-          .apply(x, y, z);
-      const bool turned = p.turn[i] != 0, live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
-      const double bx = law::prony_branch(es, j, turned ? x : x0, out.vt[0][i]);
-      const double by = law::prony_branch(es, j, turned ? y : y0, out.vt[1][i]);
-      const double bz = law::prony_branch(es, j, turned ? z : z0, out.vt[2][i]);
-      const double fx = live ? bx : 0.0, fy = live ? by : 0.0, fz = live ? bz : 0.0;
-      hx[i] = kept ? x0 : fx;
-      hy[i] = kept ? y0 : fy;
-      hz[i] = kept ? z0 : fz;
-      p.sum[1][q][i] += fx;
-      p.sum[2][q][i] += fy;
-      p.sum[3][q][i] += fz;
+      law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
+      const law::ShearFrame f = law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
+      const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
+      ex[i] = kept ? x0 : (live ? f.ax : 0.0);
+      ey[i] = kept ? y0 : (live ? f.ay : 0.0);
+      ez[i] = kept ? z0 : (live ? f.az : 0.0);
+      sf[i] = kept ? s0 : (live ? 1.0 : 0.0);
+      p.s[i] = s0;
+      p.e[0][i] = f.ax, p.e[1][i] = f.ay, p.e[2][i] = f.az;
+      p.e[3][i] = f.bx, p.e[4][i] = f.by, p.e[5][i] = f.bz;
+      const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
+      p.v[0][i] = f.along1(tx, ty, tz);
+      p.v[1][i] = f.along2(tx, ty, tz);
+    }
+  }
+  for (int c = 0; c < 2 * ps; ++c) {  // the components along e1, then along e2
+    const int j = c < ps ? c : c - ps;
+    double* const h = H + (pn + law::kFactor + 1 + c) * kLanes;
+    double* const s = p.sum[1 + (c < ps ? 0 : 1)][law::prony_partial(j)];
+    const double* const v = p.v[c < ps ? 0 : 1];
+    fetch(pn + law::kFactor + 1 + c);
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double h0 = h[i];
+      const double f = law::prony_component(es, j, p.s[i], h0, v[i]);
+      const double g = p.live[i] != 0 ? f : 0.0;
+      h[i] = Kept && p.act[i] == 0 ? h0 : g;
+      s[i] += g;
     }
   }
 #pragma omp simd
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 4; ++c)
-      out.pg[c][i] = law::prony_total(p.sum[c][0][i], p.sum[c][1][i], p.sum[c][2][i], p.sum[c][3][i]);
+  for (int i = 0; i < n; ++i) {
+    out.pg[0][i] = law::prony_total(p.sum[0][0][i], p.sum[0][1][i], p.sum[0][2][i], p.sum[0][3][i]);
+    if (ps > 0) {
+      const double a = law::prony_total(p.sum[1][0][i], p.sum[1][1][i], p.sum[1][2][i], p.sum[1][3][i]);
+      const double b = law::prony_total(p.sum[2][0][i], p.sum[2][1][i], p.sum[2][2][i], p.sum[2][3][i]);
+      const law::ShearFrame f{p.e[0][i], p.e[1][i], p.e[2][i], p.e[3][i], p.e[4][i], p.e[5][i]};
+      out.pg[1][i] = f.x(a, b);
+      out.pg[2][i] = f.y(a, b);
+      out.pg[3][i] = f.z(a, b);
+    }
+  }
 }
 
-// What the law's pass did to the binder forces (out.pmode), done to the branches, column by column.
+// What the law's pass did to the binder forces (out.pmode), done to the branches: a slip or a
+// drop to the shear factor, the no-tension cut to the normal branches (law::cut_branches).
 __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& in, int k0, int n,
                                                        ElasticLaneOutput& out) {
   const int pn = in.prony_n->m, ps = in.prony_s->m;
   double* const H = in.prony + history_index(k0, in.prony_width);
   ElasticLaneOutput::Prony& p = out.prony;  // (its arrays reused)
-  double* const ratio = p.live;             // the slip's factor (1: no slip)
-  double* const drop = p.fresh;             // 1: the shear branches dropped
-  double* const clear = p.turn;             // 1: all branches cleared
-  double any = 0, cleared = 0;
-#pragma omp simd reduction(max : any, cleared)
+  // (a shear element without branches has no factor: the factor's slot is then scratch)
+  double* const sf = ps > 0 ? H + (pn + law::kFactor) * kLanes : p.s;
+  double cut = 0;
+#pragma omp simd reduction(max : cut)
   for (int i = 0; i < n; ++i) {
     const double m = out.pmode[i], r = out.pratio[i];
     const double mode = (out.redo[i] == 0) & (out.flag[i] != 0) ? m : 0.0;
-    ratio[i] = mode == 1 ? r : 1.0;
-    drop[i] = mode >= 2 ? 1.0 : 0.0;
-    clear[i] = mode == 3 ? 1.0 : 0.0;
-    any = std::max(any, mode);
-    cleared = std::max(cleared, clear[i]);
+    const double ratio = mode == 1 ? r : 1.0;  // (× 1 where there is no slip: the factor as it is)
+    p.fresh[i] = mode == 3 ? 1.0 : 0.0;       // the normal branches cleared
+    sf[i] = law::slipped_branch(sf[i], mode >= 2, ratio);
+    cut = std::max(cut, p.fresh[i] * p.live[i]);  // (out of Lmin they are zero already)
   }
-  if (any == 0) return;
-  if (cleared != 0)
+  if (cut != 0)
     for (int j = 0; j < pn; ++j) {
       double* const h = H + j * kLanes;
 #pragma omp simd
       for (int i = 0; i < n; ++i) {
         const double h0 = h[i];
-        h[i] = clear[i] != 0 ? 0.0 : h0;
+        h[i] = p.fresh[i] != 0 ? 0.0 : h0;
       }
     }
-  // (× 1 where there is no slip: the branch as it is)
-  for (int j = pn; j < pn + 3 * ps; ++j) {
-    double* const h = H + j * kLanes;
-#pragma omp simd
-    for (int i = 0; i < n; ++i) h[i] = law::slipped_branch(h[i], drop[i] != 0, ratio[i]);
-  }
 }
 
 template <LaneBinder B, bool Cohesive>

@@ -78,9 +78,11 @@ struct ElasticLaneOutput {
   // the advanced branches, and what the law did to them (0 nothing, 1 slip scaled by pratio, 2 slip
   // dropped the shear, 3 cleared)
   alignas(64) double pg[4][kLanes], pmode[kLanes], pratio[kLanes];
-  struct Prony {  // the branches' pass: which lanes advance them, each lane's turn, the sums
-    alignas(64) double act[kLanes], live[kLanes], fresh[kLanes], turn[kLanes], t[4][kLanes];
-    alignas(64) double sum[4][4][kLanes];  // component (n, x, y, z), partial sum (prony_partial)
+  struct Prony {  // the branches' pass: which lanes advance them, each lane's shear frame, the sums
+    alignas(64) double act[kLanes], live[kLanes], fresh[kLanes];
+    alignas(64) double e[6][kLanes], v[2][kLanes];  // e1, e2 (law::ShearFrame); vt along them
+    alignas(64) double s[kLanes], inv1[kLanes];     // the shear factor as stored; the turn's 1/(1 + o·n)
+    alignas(64) double sum[3][4][kLanes];  // normal, along e1, along e2; partial sum (prony_partial)
   } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite

@@ -225,7 +225,10 @@ void Engine::deserialize(const std::vector<std::uint8_t>& bytes) {
   // (the built-in law's columns are its Prony branches, as many as the pair types in use need)
   const std::vector<std::string> expected =
       law_name == "asbal" ? prony_column_names(static_cast<int>(s.c.history_names.size())) : law->history_columns();
-  if (version != law->history_version() || s.c.history_names != expected)
+  // (the built-in law's version 1 differs only in the Prony columns' layout)
+  const bool same_version = version == law->history_version() ||
+                            (law_name == "asbal" && version == 1 && s.c.history_names.empty());
+  if (!same_version || s.c.history_names != expected)
     throw std::runtime_error(fmt::format(
         "engine state: contact law '{}' history version {} with columns {}; this build's '{}' is version {} with "
         "columns {}",

@@ -147,7 +147,7 @@ TEST(ContactProny, ComplexStiffnessIsTheClosedForm) {
   const double dt = 1e-3;
   prepare(c, dt);
   std::vector<double> h(static_cast<std::size_t>(prony_columns(c)), 0.0);
-  ASSERT_EQ(h.size(), 13u + 3 * 8);
+  ASSERT_EQ(h.size(), 13u + 4 + 2 * 8);  // the shear frame, the factor, two components a branch
   ContactState s;
   const ContactGeometry g = testing::geometry(Vec3(1, 2, 2), 0.2, 1, 1.5, Vec3(-0.03, -0.04, 0.01));
   for (int i = 0; i < 5; ++i) asbal_update(g, c, dt, s, h.data());
@@ -228,14 +228,14 @@ TEST(ContactProny, BranchesSurviveListRebuildsAndRestoresBitwise) {
   }
   EXPECT_TRUE(a.serialize() == b.serialize());
   const Contacts c = a.capture().c;
-  ASSERT_EQ(static_cast<int>(c.history_names.size()), 48);  // 12 + 3·12 (no equilibrium spring)
-  ASSERT_EQ(c.history.size(), 48 * c.state.size());
+  ASSERT_EQ(static_cast<int>(c.history_names.size()), 40);  // 12 + 4 + 2·12 (no equilibrium spring)
+  ASSERT_EQ(c.history.size(), 40 * c.state.size());
   int loaded = 0;
   for (int i = 0; i < c.size(); ++i) {
     double fn = 0, size = 0;
     for (int j = 0; j < 12; ++j) {
-      fn += c.history[48 * i + j];
-      size += std::abs(c.history[48 * i + j]);
+      fn += c.history[40 * i + j];
+      size += std::abs(c.history[40 * i + j]);
     }
     EXPECT_NEAR(c.state[i].fn_bind, fn, 1e-14 * size);
     loaded += fn != 0;
