@@ -322,6 +322,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
       out.pg[1][i] = f.x(a, b);
       out.pg[2][i] = f.y(a, b);
       out.pg[3][i] = f.z(a, b);
+    } else {
+      out.pg[1][i] = 0, out.pg[2][i] = 0, out.pg[3][i] = 0;
     }
   }
 }
