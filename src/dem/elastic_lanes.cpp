@@ -216,6 +216,47 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   out.trouble = trouble;
 }
 
+// The m branch columns from h (column j of lane i at h[j·kLanes + i]) of lanes 0 … n − 1 over the
+// step, driven by v, each lane's branches scaled by its factor s first (Scaled: the shear
+// components, law::prony_component) or not (the normal branches), as prony_branches() describes,
+// added to the lanes' four partial sums (law::prony_partial). Four columns a loop over the lanes:
+// a lane's drive, factor and selections are loaded once for the four.
+template <bool Kept, bool Scaled>
+__attribute__((always_inline)) inline void advance_columns(const law::PronyStep& e, int m, double* h, const double* v,
+                                                           const double* s, const ElasticLaneOutput::Prony& p, int n,
+                                                           double (&sum)[4][kLanes]) {
+  const auto branch = [&](int j, int i, double sv, double vv, bool on, bool kept) {
+    double* const c = h + j * kLanes + i;
+    const double h0 = *c;
+    double f;
+    if constexpr (Scaled)
+      f = law::prony_component(e, j, sv, h0, vv);
+    else
+      f = law::prony_branch(e, j, h0, vv);
+    const double g = on ? f : 0.0;
+    *c = Kept && kept ? h0 : g;
+    return g;
+  };
+  int j = 0;
+  for (; j + 4 <= m; j += 4) {  // (column j + q in partial sum q)
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double sv = Scaled ? s[i] : 0.0, vv = v[i];
+      const bool on = p.live[i] != 0, kept = p.act[i] == 0;
+      sum[0][i] += branch(j, i, sv, vv, on, kept);
+      sum[1][i] += branch(j + 1, i, sv, vv, on, kept);
+      sum[2][i] += branch(j + 2, i, sv, vv, on, kept);
+      sum[3][i] += branch(j + 3, i, sv, vv, on, kept);
+    }
+  }
+  for (; j < m; ++j) {
+    double* const to = sum[law::prony_partial(j)];
+#pragma omp simd
+    for (int i = 0; i < n; ++i)
+      to[i] += branch(j, i, Scaled ? s[i] : 0.0, v[i], p.live[i] != 0, p.act[i] == 0);
+  }
+}
+
 // The Prony branches of a run, column by column across its lanes (a run lies within one block of the
 // store's history columns: history_index), as asbal_forces steps them: a new contact's zeroed, a
 // contact out of Lmin cleared, the shear frame turned with the normal, all advanced; their sums
@@ -255,19 +296,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     for (int i = 0; i < n; ++i)
       if (p.fresh[i] != 0) law::clear_branches(H + i, w, kLanes);
   // (a lane that is not turned keeps its branches as they are; out of range, or out of Lmin: zero)
-  for (int j = 0; j < pn; ++j) {
-    double* const h = H + j * kLanes;
-    double* const s = p.sum[0][law::prony_partial(j)];
-    fetch(j);
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      const double h0 = h[i];
-      const double f = law::prony_branch(en, j, h0, out.vn[i]);
-      const double g = p.live[i] != 0 ? f : 0.0;
-      h[i] = Kept && p.act[i] == 0 ? h0 : g;
-      s[i] += g;
-    }
-  }
+  for (int j = 0; j < pn; ++j) fetch(j);
+  advance_columns<Kept, false>(en, pn, H, out.vn, nullptr, p, n, p.sum[0]);
   if (ps > 0) {
     // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
     double* const ex = H + pn * kLanes;
@@ -297,21 +327,11 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
       p.v[1][i] = f.along2(tx, ty, tz);
     }
   }
-  for (int c = 0; c < 2 * ps; ++c) {  // the components along e1, then along e2
-    const int j = c < ps ? c : c - ps;
-    double* const h = H + (pn + law::kFactor + 1 + c) * kLanes;
-    double* const s = p.sum[1 + (c < ps ? 0 : 1)][law::prony_partial(j)];
-    const double* const v = p.v[c < ps ? 0 : 1];
-    fetch(pn + law::kFactor + 1 + c);
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      const double h0 = h[i];
-      const double f = law::prony_component(es, j, p.s[i], h0, v[i]);
-      const double g = p.live[i] != 0 ? f : 0.0;
-      h[i] = Kept && p.act[i] == 0 ? h0 : g;
-      s[i] += g;
-    }
-  }
+  // the components along e1, then along e2
+  for (int c = 0; c < 2 * ps; ++c) fetch(pn + law::kFactor + 1 + c);
+  double* const comps = H + (pn + law::kFactor + 1) * kLanes;
+  advance_columns<Kept, true>(es, ps, comps, p.v[0], p.s, p, n, p.sum[1]);
+  advance_columns<Kept, true>(es, ps, comps + ps * kLanes, p.v[1], p.s, p, n, p.sum[2]);
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     out.pg[0][i] = law::prony_total(p.sum[0][0][i], p.sum[0][1][i], p.sum[0][2][i], p.sum[0][3][i]);
