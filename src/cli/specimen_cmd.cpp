@@ -40,6 +40,9 @@ nlohmann::ordered_json summary(const SpecimenArgs& a, const lab::SpecimenReport&
                         {"VFA_pct", r.VFA}, {"model_vma", r.final.vma}, {"lmin_mm", r.lmin_mm},
                         {"mastic_coating_mm", r.mastic_coating_mm}, {"coordination", r.final.coord},
                         {"type1_contacts", r.final.n_type1}, {"type2_contacts", r.final.n_type2},
+                        {"type1_coordination", 2.0 * static_cast<double>(r.final.n_type1) / s_count},
+                        {"skeleton", a.opt.skeleton}, {"sphere_fraction", r.sphere_fraction},
+                        {"lumped_fines", r.lumped_fines},
                         {"residual_s0_Pa", r.final.s0}, {"compaction_cycles", r.compaction_cycles},
                         {"rest_cycles", r.rest_cycles}, {"sizes", sizes}}},
           {"units", {{"length", "mm"}, {"stress", "Pa"}, {"contents", "percent by mass (Pb of mix, Pba of aggregate)"},
@@ -70,8 +73,12 @@ void run_specimen(SpecimenArgs a) {
              r.design.Gmb, r.design.VMA, r.design.VFA, r.design.Pbe, r.design.film_thickness_um);
   fmt::print("specimen: Va {:.2f} %, VMA {:.2f} %, VFA {:.1f} % (model VMA {:.4f}, target {:.4f}); Lmin {:.3f} mm\n", r.Va,
              r.VMA, r.VFA, r.final.vma, r.target_model_vma, r.lmin_mm);
-  fmt::print("coordination {:.2f}, Type I {} / Type II {} contacts, residual S0 {:.4g} Pa; {} + {} cycles\n", r.final.coord,
-             r.final.n_type1, r.final.n_type2, r.final.s0, r.compaction_cycles, r.rest_cycles);
+  fmt::print("coordination {:.2f} (Type I {:.2f}), Type I {} / Type II {} contacts, residual S0 {:.4g} Pa; {} + {} cycles\n",
+             r.final.coord, 2.0 * static_cast<double>(r.final.n_type1) / s.engine.particle_count(), r.final.n_type1,
+             r.final.n_type2, r.final.s0, r.compaction_cycles, r.rest_cycles);
+  if (a.opt.skeleton)
+    fmt::print("skeleton: the spheres fill {:.4f} of the cell (the design's coarse aggregate {:.4f}): they hold {:.1f} % "
+               "of the fines' volume\n", r.sphere_fraction, r.design.sphere_fraction, 100 * r.lumped_fines);
   for (std::size_t i = 0; i < r.classes.size(); ++i)
     fmt::print("  size {}: {} spheres of {:.3f} mm ({}-{} mm)\n", i + 1, r.classes[i].count, r.classes[i].diameter_mm,
                r.classes[i].lo_mm, r.classes[i].hi_mm);
@@ -97,7 +104,17 @@ void add_specimen_command(CLI::App& app) {
   s->add_option("--seed", a->opt.seed, "seed of the placement")->capture_default_str();
   s->add_option("--lmin", a->opt.lmin_mm, "Lmin (mm); 0: twice the mastic coating on the spheres")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  s->add_option("--kn", a->opt.kn, "aggregate normal contact stiffness kn (Pa mm), Type I")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_option("--ks", a->opt.ks, "aggregate shear contact stiffness ks (Pa mm), Type I")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_option("--friction", a->opt.friction, "aggregate friction coefficient after compaction (Type I)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   s->add_option("--pressure", a->opt.pressure_Pa, "compaction mean stress (Pa)")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_flag("--skeleton", a->opt.skeleton,
+              "compact at --pressure until the spheres jam (a stone skeleton) instead of to the design's volume; "
+              "the spheres then also hold the share of the fines that fills the difference");
+  s->add_option("--rest-stress", a->opt.rest_stress_Pa,
+                "with --skeleton: mean stress (Pa, compression positive) servo-held during the rest")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   s->add_option("--max-cycles", a->opt.max_cycles, "compaction budget (cycles)")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   s->add_option("--strain-per-cycle", a->opt.strain_per_cycle, "the servo's rate limit as a strain per cycle")
       ->check(CLI::Range(1e-7, 1e-3))->capture_default_str();

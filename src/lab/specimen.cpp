@@ -95,37 +95,67 @@ Specimen build_specimen(const MixDesign& mix, const SpecimenOptions& opt) {
   };
   double best = model_vma();
   long since_progress = 0;
-  while (model_vma() > rep.target_model_vma) {
+  // Skeleton mode: jammed once the mean stress holds the pressure and the sphere fraction gains less
+  // than kJamGain in 20 checks.
+  constexpr double kJamGain = 2e-4;
+  std::vector<double> recent;
+  auto jammed = [&] {
+    recent.push_back(model_vma());
+    if (recent.size() > 21) recent.erase(recent.begin());
+    return recent.size() == 21 && recent.front() - recent.back() < kJamGain &&
+           std::abs(e.measure().s0 + opt.pressure_Pa) < 0.02 * opt.pressure_Pa;
+  };
+  while (opt.skeleton ? !jammed() : model_vma() > rep.target_model_vma) {
     if (rep.compaction_cycles >= opt.max_cycles)
       throw std::runtime_error(fmt::format("compaction: model VMA {:.4f} after {} cycles, target {:.4f} (raise the "
                                            "cycle budget or the pressure)", model_vma(), rep.compaction_cycles,
                                            rep.target_model_vma));
     // Near the target, steps short enough not to pass it by more than one cycle's strain.
     const double remaining = std::log((1 - model_vma()) / (1 - rep.target_model_vma)) * -1;
-    const long n_next = std::clamp(static_cast<long>(remaining / (3 * opt.strain_per_cycle)), 1L, opt.check_every);
+    const long n_next = opt.skeleton ? opt.check_every
+                                     : std::clamp(static_cast<long>(remaining / (3 * opt.strain_per_cycle)), 1L, opt.check_every);
     e.cycle(n_next, s0);
     rep.compaction_cycles += n_next;
     if (opt.progress) opt.progress("compaction", e.measure());
     if (model_vma() < best - 1e-6) {
       best = model_vma(), since_progress = 0;
-    } else if ((since_progress += n_next) >= 20 * opt.check_every) {
+    } else if (!opt.skeleton && (since_progress += n_next) >= 20 * opt.check_every) {
       throw std::runtime_error(fmt::format(
           "compaction stalls at model VMA {:.4f} (target {:.4f}) under {} kPa: the gradation does not reach Va {} % "
           "here", model_vma(), rep.target_model_vma, opt.pressure_Pa / 1e3, mix.air_voids_pct));
     }
   }
-  // Rest at the reached volume with the friction restored.
+  // Rest with the friction restored: at the reached volume, or (skeleton) at the rest stress.
   e.set_grid(0, 0, 0, 0, 0, 0);
   e.set_friction(1, 1, opt.friction, opt.binder_friction);
+  dem::ServoTargets rest;
+  rest.s0 = -opt.rest_stress_Pa;
   for (long done = 0; done < opt.rest_cycles; done += opt.check_every) {
-    e.cycle(std::min(opt.check_every, opt.rest_cycles - done));
+    if (opt.skeleton)
+      e.cycle(std::min(opt.check_every, opt.rest_cycles - done), rest);
+    else
+      e.cycle(std::min(opt.check_every, opt.rest_cycles - done));
     if (opt.progress) opt.progress("rest", e.measure());
   }
+  e.set_grid(0, 0, 0, 0, 0, 0);
   rep.rest_cycles = opt.rest_cycles;
   e.zero_strains();
   rep.final = e.measure();
   const auto L = e.cell();
-  volumetrics_at(design, Vs, L.x() * L.y() * L.z(), rep);
+  const double V = L.x() * L.y() * L.z();
+  rep.sphere_fraction = Vs / V;
+  if (!opt.skeleton) {
+    volumetrics_at(design, Vs, V, rep);
+  } else {
+    // The spheres hold the coarse aggregate and part of the fines; the mastic and air are the design's.
+    const double fines = 1 - design.VMA / 100 - design.sphere_fraction;
+    rep.lumped_fines = (rep.sphere_fraction - design.sphere_fraction) / fines;
+    if (!(rep.lumped_fines >= 0 && rep.lumped_fines <= 1))
+      throw std::runtime_error(fmt::format(
+          "skeleton: the spheres jam at {:.4f} of the cell, the design's coarse aggregate and fines fill {:.4f} and "
+          "{:.4f}: the fines cannot make up the difference", rep.sphere_fraction, design.sphere_fraction, fines));
+    rep.Va = design.Va, rep.VMA = design.VMA, rep.VFA = design.VFA;
+  }
   return {std::move(e), rep};
 }
 

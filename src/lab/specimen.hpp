@@ -31,6 +31,12 @@ struct SpecimenOptions {
   double fraction = 0.05;          // FRACTION of the critical time step
   double pressure_Pa = 600e3;      // compaction mean stress (the gyratory compactor's 600 kPa)
   double strain_per_cycle = 5e-5;  // the servo's rate limit, as a strain per cycle
+  // Skeleton mode: compact at `pressure` until the packing jams (its volume stops changing) instead of to
+  // the design's volume, then rest with the mean stress servo-held at `rest_stress_Pa` (compression
+  // positive). The spheres then stand for the coarse aggregate and the share of the fines that fills the
+  // design's coarse volume up to the jammed packing (SpecimenReport::lumped_fines).
+  bool skeleton = false;
+  double rest_stress_Pa = 0;
   long max_cycles = 200000;        // compaction budget
   long rest_cycles = 2000;
   long check_every = 50;           // cycles between checks of the target
@@ -49,6 +55,8 @@ struct SpecimenReport {
   // The specimen's volumetrics from its cell volume, the mastic held at the design's volume per
   // sphere volume: air voids, VMA and VFA as the standard defines them.
   double Va = 0, VMA = 0, VFA = 0;
+  double sphere_fraction = 0;      // of the cell, after the rest
+  double lumped_fines = 0;         // skeleton mode: fraction of the fines' volume counted in the spheres
 };
 
 // Throws std::invalid_argument at once for a design that cannot be built (no aggregate above the cut,
