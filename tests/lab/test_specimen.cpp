@@ -2,6 +2,7 @@
 // as the standard does; an overfull design is refused before any cycle.
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -46,4 +47,30 @@ TEST(Specimen, AnAirVoidsTargetTheGradationCannotReachIsRefusedAtOnce) {
     EXPECT_THAT(e.what(), HasSubstr("more than random packing reaches"));
   }
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+}
+
+// Skeleton mode: compacted at the pressure until the spheres jam, they fill more of the cell than the
+// design's coarse aggregate, with several times the Type I contacts of the design-volume specimen; the
+// share of the fines they hold follows from the cell and the spheres' volume.
+TEST(Specimen, TheSkeletonModeJamsTheSpheresAndReportsTheFinesTheyHold) {
+  SpecimenOptions o;
+  o.particles = 700, o.strain_per_cycle = 1e-4, o.rest_cycles = 1000;
+#ifdef __SANITIZE_ADDRESS__
+  o.strain_per_cycle = 2e-4, o.rest_cycles = 200;
+#endif
+  const auto plain = build_specimen(dense(), o);
+  o.skeleton = true;
+  const auto s = build_specimen(dense(), o);
+  const auto& r = s.report;
+  double Vs = 0;
+  for (const auto& c : r.classes) Vs += static_cast<double>(c.count) * std::numbers::pi / 6 * std::pow(c.diameter_mm, 3);
+  const auto L = s.engine.cell();
+  const double phi = Vs / (L.x() * L.y() * L.z());
+  EXPECT_NEAR(r.sphere_fraction, phi, 1e-12);
+  EXPECT_GT(phi, 0.60);  // a jammed random packing of these spheres (0.63-0.665 at 600 kPa)
+  EXPECT_LT(phi, kMaxSphereFraction + 0.01);
+  const double fines = 1 - r.design.VMA / 100 - r.design.sphere_fraction;
+  EXPECT_NEAR(r.lumped_fines, (phi - r.design.sphere_fraction) / fines, 1e-12);
+  EXPECT_DOUBLE_EQ(r.Va, r.design.Va);
+  EXPECT_GT(static_cast<double>(r.final.n_type1), 1.5 * static_cast<double>(plain.report.final.n_type1));
 }
