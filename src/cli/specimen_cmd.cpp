@@ -109,12 +109,12 @@ void add_specimen_command(CLI::App& app) {
   s->add_option("--friction", a->opt.friction, "aggregate friction coefficient after compaction (Type I)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   s->add_option("--pressure", a->opt.pressure_Pa, "compaction mean stress (Pa)")->check(CLI::PositiveNumber)->capture_default_str();
-  s->add_flag("--skeleton", a->opt.skeleton,
+  auto* skeleton = s->add_flag("--skeleton", a->opt.skeleton,
               "compact at --pressure until the spheres jam (a stone skeleton) instead of to the design's volume; "
               "the spheres then also hold the share of the fines that fills the difference");
   s->add_option("--rest-stress", a->opt.rest_stress_Pa,
                 "with --skeleton: mean stress (Pa, compression positive) servo-held during the rest")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::Range(0.0, 1e9))->needs(skeleton)->capture_default_str();
   s->add_option("--max-cycles", a->opt.max_cycles, "compaction budget (cycles)")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   s->add_option("--strain-per-cycle", a->opt.strain_per_cycle, "the servo's rate limit as a strain per cycle")
       ->check(CLI::Range(1e-7, 1e-3))->capture_default_str();

@@ -106,6 +106,10 @@ Specimen build_specimen(const MixDesign& mix, const SpecimenOptions& opt) {
            std::abs(e.measure().s0 + opt.pressure_Pa) < 0.02 * opt.pressure_Pa;
   };
   while (opt.skeleton ? !jammed() : model_vma() > rep.target_model_vma) {
+    if (rep.compaction_cycles >= opt.max_cycles && opt.skeleton)
+      throw std::runtime_error(fmt::format("compaction: the spheres have not jammed under {} kPa after {} cycles (model "
+                                           "VMA {:.4f}, mean stress {:.4g} Pa; raise the cycle budget)",
+                                           opt.pressure_Pa / 1e3, rep.compaction_cycles, model_vma(), e.measure().s0));
     if (rep.compaction_cycles >= opt.max_cycles)
       throw std::runtime_error(fmt::format("compaction: model VMA {:.4f} after {} cycles, target {:.4f} (raise the "
                                            "cycle budget or the pressure)", model_vma(), rep.compaction_cycles,
