@@ -51,6 +51,9 @@ TEST(SpecimenCli, BadInputNamesTheFileLineOrOption) {
   r = run_cli("specimen " + kDense + " --binder-content 20 --out " + d.string());
   EXPECT_NE(r.rc, 0);
   EXPECT_THAT(r.err, HasSubstr("binder content Pb (% of mix) = 20: expected a value in (0, 15]"));
+  r = run_cli("specimen " + kDense + " --rest-stress 1e5 --out " + d.string());
+  EXPECT_NE(r.rc, 0);
+  EXPECT_THAT(r.err, HasSubstr("--rest-stress requires --skeleton"));
   EXPECT_FALSE(fs::exists(d / "specimen.sav"));
   fs::remove_all(d);
 }
