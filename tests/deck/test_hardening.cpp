@@ -22,7 +22,7 @@ using testing::small_deck_head;
 using testing::write_text;
 
 #if defined(__SANITIZE_ADDRESS__)
-// The sanitizer build (-O0) runs the placement about 200 times slower (GEN 1000 at its jam: 0.24 s
+// The sanitizer build runs the placement about 200 times slower (GEN 1000 at its jam: 0.24 s
 // in release, 53 s there): a bound that still catches the hang (54 s in release before the fix).
 constexpr double kRefusal = 120;
 #else

@@ -12,7 +12,7 @@
 
 namespace asbal::dem::testing {
 
-// Sanitizer builds (-O0/-O1, Eigen not inlined) run the engine about 100× slower: the heavy physics
+// Sanitizer builds (ASan + UBSan at -O1) run the engine about 10× slower: the heavy physics
 // tests scale down there and say so.
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kSanitized = true;

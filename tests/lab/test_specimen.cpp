@@ -18,7 +18,7 @@ MixDesign dense() { return {read_gradation_file(std::string(ASBAL_SOURCE_DIR) + 
 
 TEST(Specimen, ReachesTheDesignAirVoidsAndReportsTheStandardsVolumetrics) {
   SpecimenOptions o;
-#ifdef __SANITIZE_ADDRESS__  // unoptimised: a smaller, faster compaction
+#ifdef __SANITIZE_ADDRESS__  // sanitized: a smaller, faster compaction
   o.particles = 700, o.strain_per_cycle = 2e-4, o.rest_cycles = 200;
 #else
   o.particles = 1500;
@@ -55,11 +55,7 @@ TEST(Specimen, AnAirVoidsTargetTheGradationCannotReachIsRefusedAtOnce) {
 TEST(Specimen, TheSkeletonModeJamsTheSpheresAndReportsTheFinesTheyHold) {
   SpecimenOptions o;  // a fast compaction
   o.particles = 700, o.strain_per_cycle = 5e-4, o.rest_cycles = 100, o.check_every = 10;
-#ifdef __SANITIZE_ADDRESS__  // unoptimised: the design-volume specimen's count as the release build finds it
-  const long plain_type1 = 223;
-#else
   const long plain_type1 = build_specimen(dense(), o).report.final.n_type1;
-#endif
   o.skeleton = true;
   const auto s = build_specimen(dense(), o);
   const auto& r = s.report;
