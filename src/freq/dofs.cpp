@@ -13,7 +13,9 @@ namespace {
 struct Components {
   std::vector<int> of;        // component of each particle, −1: rattler
   std::vector<bool> spans;
+  std::vector<int> directions;  // independent lattice vectors its loops close on (3: it spans the cell in 3-D)
   std::vector<int> size;
+  std::vector<int> order;     // the particles breadth-first (neighbours near in the numbering: cache locality)
 };
 
 Components components(int particles, const std::vector<Edge>& edges) {
@@ -33,22 +35,27 @@ Components components(int particles, const std::vector<Edge>& edges) {
     if (out.of[static_cast<std::size_t>(s)] >= 0 || adj[static_cast<std::size_t>(s)].empty()) continue;
     const int id = static_cast<int>(out.spans.size());
     out.spans.push_back(false), out.size.push_back(0);
-    std::vector<int> stack{s};
+    std::vector<dem::Vec3> lattice;  // orthonormal, up to 3
+    const std::size_t first = out.order.size();
+    out.order.push_back(s);
     out.of[static_cast<std::size_t>(s)] = id;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
+    for (std::size_t head = first; head < out.order.size(); ++head) {
+      const int i = out.order[head];
       ++out.size.back();
       for (const auto& [j, d] : adj[static_cast<std::size_t>(i)]) {
         const dem::Vec3 p = pos[static_cast<std::size_t>(i)] + d;
         if (out.of[static_cast<std::size_t>(j)] < 0) {
           out.of[static_cast<std::size_t>(j)] = id, pos[static_cast<std::size_t>(j)] = p;
-          stack.push_back(j);
-        } else if ((pos[static_cast<std::size_t>(j)] - p).norm() > tol) {
+          out.order.push_back(j);
+        } else if (dem::Vec3 v = pos[static_cast<std::size_t>(j)] - p; v.norm() > tol) {
           out.spans.back() = true;
+          const double len = v.norm();
+          for (const auto& e : lattice) v -= v.dot(e) * e;
+          if (lattice.size() < 3 && v.norm() > 1e-6 * len) lattice.push_back(v.normalized());
         }
       }
     }
+    out.directions.push_back(static_cast<int>(lattice.size()));
   }
   return out;
 }
@@ -65,17 +72,20 @@ Dofs number_dofs(int particles, const std::vector<Edge>& edges, std::size_t cont
         "linear response: the contact network does not span the cell ({} clusters, the largest of {} of {} particles): "
         "it has no stiffness against a macroscopic strain", comp.spans.size(), largest, particles));
   }
+  const int dims = *std::max_element(comp.directions.begin(), comp.directions.end());
+  if (dims < 3)
+    throw std::runtime_error(fmt::format(
+        "linear response: the contact network spans the cell in {} direction{} only (a slab or a column of particles, "
+        "cut by a plane without contacts): it has no stiffness against a strain across the cut", dims, dims == 1 ? "" : "s"));
   Dofs d;
   const auto np = static_cast<std::size_t>(particles);
   d.trans.assign(np, -1), d.rot.assign(np, -1);
   std::vector<bool> pinned(comp.spans.size(), false);
   for (std::size_t k = 0; k < comp.spans.size(); ++k) d.held_clusters += comp.spans[k] ? 0 : 1;
-  for (std::size_t i = 0; i < np; ++i) {
+  d.rattlers = particles - static_cast<int>(comp.order.size());
+  for (const int p : comp.order) {
+    const auto i = static_cast<std::size_t>(p);
     const int c = comp.of[i];
-    if (c < 0) {
-      ++d.rattlers;
-      continue;
-    }
     if (!comp.spans[static_cast<std::size_t>(c)]) {
       ++d.held;
       continue;

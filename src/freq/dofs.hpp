@@ -25,7 +25,9 @@ struct Dofs {
 };
 
 // Throws std::runtime_error naming what is wrong when no edge is given (`contacts`: how many contacts
-// the network had) or when no cluster spans the cell (the specimen has lost its skeleton).
+// the network had), when no cluster spans the cell (the specimen has lost its skeleton), or when none
+// spans it in all three directions (a plane without contacts cuts it). The spheres are numbered
+// breadth-first over the contacts (neighbours near in the numbering: the products' cache locality).
 Dofs number_dofs(int particles, const std::vector<Edge>& edges, std::size_t contacts);
 
 }  // namespace asbal::freq

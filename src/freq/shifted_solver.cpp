@@ -1,11 +1,15 @@
 #include "freq/shifted_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 #include <fmt/core.h>
+
+#include "freq/coarse_space.hpp"
 
 namespace asbal::freq {
 
@@ -21,13 +25,13 @@ Sparse nonzero(Sparse A) {
   return A;
 }
 
-// Each sphere's own block of B (its translations and rotations together), the rest dropped.
-Sparse sphere_blocks(const Sparse& B, const Dofs& d) {
+// The part of B within each group of spheres (owner: each sphere's group), the rest dropped.
+Sparse group_blocks(const Sparse& B, const Dofs& d, const std::vector<int>& group) {
   std::vector<int> owner(static_cast<std::size_t>(B.rows()), -1);
   for (std::size_t i = 0; i < d.rot.size(); ++i)
     for (int j = 0; j < 3; ++j) {
-      if (d.rot[i] >= 0) owner[static_cast<std::size_t>(d.rot[i] + j)] = static_cast<int>(i);
-      if (d.trans[i] >= 0) owner[static_cast<std::size_t>(d.trans[i] + j)] = static_cast<int>(i);
+      if (d.rot[i] >= 0) owner[static_cast<std::size_t>(d.rot[i] + j)] = group[i];
+      if (d.trans[i] >= 0) owner[static_cast<std::size_t>(d.trans[i] + j)] = group[i];
     }
   std::vector<Eigen::Triplet<double>> t;
   for (Eigen::Index k = 0; k < B.outerSize(); ++k)
@@ -40,13 +44,13 @@ Sparse sphere_blocks(const Sparse& B, const Dofs& d) {
 }
 
 // Y = A X for all k columns in one pass over A (rows independent: the same sums for any thread count).
-void multiply(const RowSparse& A, const RowMat& X, RowMat& Y) {
+void multiply(const RowSparse& A, const RowMat& X, RowMat& Y, bool parallel) {
   const Eigen::Index n = A.rows(), k = X.cols();
   Y.resize(n, k);
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* val = A.valuePtr();
-#pragma omp parallel for schedule(static) if (n > 50000)
+#pragma omp parallel for schedule(static) if (parallel)
   for (Eigen::Index i = 0; i < n; ++i) {
     double* y = Y.data() + i * k;
     for (Eigen::Index c = 0; c < k; ++c) y[c] = 0;
@@ -57,8 +61,31 @@ void multiply(const RowSparse& A, const RowMat& X, RowMat& Y) {
     }
   }
 }
+RowMat multiply(const RowSparse& A, const RowMat& X, bool parallel) {
+  RowMat Y;
+  multiply(A, X, Y, parallel);
+  return Y;
+}
 
-Eigen::VectorXd column_dots(const RowMat& X, const RowMat& Y) { return X.cwiseProduct(Y).colwise().sum().transpose(); }
+// Σ over the rows of X∘Y per column, summed by fixed chunks of rows (the same for any thread count).
+Eigen::VectorXd column_dots(const RowMat& X, const RowMat& Y, bool parallel) {
+  constexpr Eigen::Index chunk = 2048;
+  const Eigen::Index n = X.rows(), chunks = (n + chunk - 1) / chunk;
+  Eigen::MatrixXd part(X.cols(), chunks);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Eigen::Index b = 0; b < chunks; ++b) {
+    const Eigen::Index r0 = b * chunk, m = std::min(n, r0 + chunk) - r0;
+    part.col(b) = X.middleRows(r0, m).cwiseProduct(Y.middleRows(r0, m)).colwise().sum().transpose();
+  }
+  return part.rowwise().sum();
+}
+
+// Y = X + Z diag(a), row by row in parallel (Y may be X or Z: each element is read before it is written).
+void add_scaled(RowMat& Y, const RowMat& X, const RowMat& Z, const Eigen::VectorXd& a, bool parallel) {
+  Y.resize(X.rows(), X.cols());
+#pragma omp parallel for schedule(static) if (parallel)
+  for (Eigen::Index i = 0; i < X.rows(); ++i) Y.row(i) = X.row(i) + Z.row(i).cwiseProduct(a.transpose());
+}
 
 class DirectSolver final : public ShiftedSolver {
  public:
@@ -94,13 +121,27 @@ class DirectSolver final : public ShiftedSolver {
 
 class IterativeSolver final : public ShiftedSolver {
  public:
-  IterativeSolver(const System& sys, int models, double tolerance)
-      : ShiftedSolver(sys, models), tol_(tolerance), blocks_(sphere_blocks(bsum_, sys.dofs)),
-        agg_(nonzero(sys.terms[0].K - sys.geometric)) {}
+  IterativeSolver(const System& sys, int models, double tolerance, int parallel_unknowns)
+      : ShiftedSolver(sys, models), tol_(tolerance), par_(sys.dofs.n >= parallel_unknowns), agg_(nonzero(sys.terms[0].K - sys.geometric)) {
+    const CoarseSpace cs = rigid_aggregates(sys.dofs, sys.edges, sys.stiff, kAggregate);
+    std::vector<int> sphere(sys.dofs.rot.size());
+    std::iota(sphere.begin(), sphere.end(), 0);
+    blocks_ = group_blocks(bsum_, sys.dofs, sphere);
+    stats_.coarse = static_cast<int>(cs.P.cols());
+    P_ = cs.P, Pt_ = cs.P.transpose();
+    K0P_ = sys.terms[0].K * cs.P, BP_ = bsum_ * cs.P, GP_ = sys.geometric * cs.P;
+    coarse_.cholmod().print = 0;
+  }
+  int coarse_unknowns() const { return static_cast<int>(P_.cols()); }
   void prepare(double s) override {
     const auto t0 = Clock::now();
     shift_ = s;
     build();
+    if (coarse_.info() != Eigen::Success && !without_geometric_ && sys_.geometric.nonZeros() > 0) {
+      without_geometric_ = stats_.definite_without_initial_stress = true;
+      build();
+    }
+    if (coarse_.info() != Eigen::Success) not_definite(s);
     const Sparse P = agg_ + s * blocks_;
     if (!analysed_) ldlt_.analyzePattern(P), analysed_ = true;
     ldlt_.factorize(P);
@@ -124,22 +165,41 @@ class IterativeSolver final : public ShiftedSolver {
   }
 
  private:
+  // A(s), and the coarse level's A P and Pᵀ A P (factored) at the shift
   void build() {
     Sparse A = sys_.terms[0].K + shift_ * bsum_;
-    if (without_geometric_) A -= sys_.geometric;
+    Sparse AP = K0P_ + shift_ * BP_;
+    if (without_geometric_) A -= sys_.geometric, AP -= GP_;
     A_ = nonzero(std::move(A));
+    AP_ = AP, APt_ = AP.transpose();
+    const Sparse Ac = Sparse(P_.transpose() * AP);
+    if (!coarse_analysed_) coarse_.analyzePattern(Ac), coarse_analysed_ = true;
+    coarse_.factorize(Ac);
   }
-  RowMat precondition(const RowMat& R) const { return ldlt_.solve(Mat(R)); }
+  Mat coarse_solve(const RowMat& y) { return coarse_.solve(Mat(y)); }
+  // The two-level preconditioner (balancing Neumann–Neumann): with Q = P Ac⁻¹ Pᵀ,
+  // z = (I − Q A) M⁻¹ (I − A Q) r + Q r, M = K_agg + s blockdiag(Σ B) (each column's triangular solves
+  // on its own: the same for any thread count).
+  RowMat precondition(const RowMat& R) {
+    const RowMat c1 = coarse_solve(multiply(Pt_, R, par_));
+    RowMat R1, Z(R.rows(), R.cols());
+    add_scaled(R1, R, multiply(AP_, c1, par_), Eigen::VectorXd::Constant(R.cols(), -1.0), par_);
+#pragma omp parallel for schedule(static) if (par_)
+    for (Eigen::Index c = 0; c < R.cols(); ++c) Z.col(c) = ldlt_.solve(Eigen::VectorXd(R1.col(c)));
+    const RowMat c2 = coarse_solve(multiply(APt_, Z, par_));
+    add_scaled(R1, Z, multiply(P_, RowMat(c1 - c2), par_), Eigen::VectorXd::Ones(R.cols()), par_);
+    return R1;
+  }
   // Conjugate gradients on every column at once; false at a direction of non-positive curvature.
   bool cg(const Mat& rhs, const Mat& x0, Mat& out) {
     const Eigen::Index k = rhs.cols();
     RowMat X = x0, B = rhs, R, Q;
-    multiply(A_, X, Q);
-    R = B - Q;
-    const Eigen::VectorXd bnorm = column_dots(B, B).cwiseSqrt();
+    multiply(A_, X, Q, par_);
+    add_scaled(R, B, Q, Eigen::VectorXd::Constant(k, -1.0), par_);
+    const Eigen::VectorXd bnorm = column_dots(B, B, par_).cwiseSqrt();
     std::vector<bool> active(static_cast<std::size_t>(k));
     auto update_active = [&] {
-      const Eigen::VectorXd rn = column_dots(R, R).cwiseSqrt();
+      const Eigen::VectorXd rn = column_dots(R, R, par_).cwiseSqrt();
       bool any = false;
       for (Eigen::Index c = 0; c < k; ++c) {
         active[static_cast<std::size_t>(c)] = rn(c) > tol_ * bnorm(c);
@@ -148,27 +208,27 @@ class IterativeSolver final : public ShiftedSolver {
       return any;
     };
     RowMat Z = precondition(R), P = Z;
-    Eigen::VectorXd rz = column_dots(R, Z);
+    Eigen::VectorXd rz = column_dots(R, Z, par_);
     for (int it = 0; it < kMaxIterations && update_active(); ++it) {
       for (Eigen::Index c = 0; c < k; ++c)
         if (!active[static_cast<std::size_t>(c)]) P.col(c).setZero();
-      multiply(A_, P, Q);
+      multiply(A_, P, Q, par_);
       ++stats_.iterations;
-      const Eigen::VectorXd pq = column_dots(P, Q);
+      const Eigen::VectorXd pq = column_dots(P, Q, par_);
       Eigen::VectorXd alpha = Eigen::VectorXd::Zero(k);
       for (Eigen::Index c = 0; c < k; ++c) {
         if (!active[static_cast<std::size_t>(c)]) continue;
         if (!(pq(c) > 0)) return false;
         alpha(c) = rz(c) / pq(c);
       }
-      X += P * alpha.asDiagonal();
-      R -= Q * alpha.asDiagonal();
+      add_scaled(X, X, P, alpha, par_);  // element by element: in place
+      add_scaled(R, R, Q, -alpha, par_);
       Z = precondition(R);
-      const Eigen::VectorXd rz1 = column_dots(R, Z);
+      const Eigen::VectorXd rz1 = column_dots(R, Z, par_);
       Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
       for (Eigen::Index c = 0; c < k; ++c)
         if (active[static_cast<std::size_t>(c)] && rz(c) != 0) beta(c) = rz1(c) / rz(c);
-      P = Z + P * beta.asDiagonal();
+      add_scaled(P, Z, P, beta, par_);
       rz = rz1;
     }
     out = X;
@@ -176,9 +236,15 @@ class IterativeSolver final : public ShiftedSolver {
   }
 
   static constexpr int kMaxIterations = 5000;  // the outer residual check judges what it reaches
+  static constexpr int kAggregate = 64;         // spheres an aggregate of the coarse level grows to
   double tol_;
+  bool par_;  // the products, sums and triangular solves on all threads
   Sparse blocks_, agg_;
   RowSparse A_;
+  RowSparse P_, Pt_, AP_, APt_;
+  Sparse K0P_, BP_, GP_;
+  Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> coarse_;
+  bool coarse_analysed_ = false;
   Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt_;
   bool analysed_ = false;
 };
@@ -208,9 +274,10 @@ ShiftedSolver::Mat ShiftedSolver::pair(const Guess& guess) {
   return out;
 }
 
-std::unique_ptr<ShiftedSolver> ShiftedSolver::make(ShiftedMethod m, const System& sys, int models, double tolerance) {
+std::unique_ptr<ShiftedSolver> ShiftedSolver::make(ShiftedMethod m, const System& sys, int models, double tolerance,
+                                                   int parallel_unknowns) {
   if (m == ShiftedMethod::Direct) return std::make_unique<DirectSolver>(sys, models);
-  return std::make_unique<IterativeSolver>(sys, models, tolerance);
+  return std::make_unique<IterativeSolver>(sys, models, tolerance, parallel_unknowns);
 }
 
 }  // namespace asbal::freq

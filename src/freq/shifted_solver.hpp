@@ -25,6 +25,7 @@ struct ShiftedStats {
   int factorisations = 0;      // shifts prepared (factorised, or preconditioned)
   long iterations = 0;         // conjugate-gradient iterations (iterative), summed over the solves
   int solves = 0;              // right-hand sides solved
+  int coarse = 0;              // unknowns of the coarse level (iterative)
   bool definite_without_initial_stress = false;
   double seconds_factor = 0, seconds_solve = 0;
 };
@@ -34,8 +35,10 @@ class ShiftedSolver {
   using Mat = Eigen::MatrixXd;
   // guess(A-shift, rhs): a starting solution (iterative only; may be empty for none).
   using Guess = std::function<Mat(double, const Mat&)>;
-  // tolerance: the relative residual of each column the iterative solve stops at.
-  static std::unique_ptr<ShiftedSolver> make(ShiftedMethod m, const System& sys, int models, double tolerance);
+  // tolerance: the relative residual of each column the iterative solve stops at; parallel_unknowns: from
+  // this many unknowns on, its products, sums and solves run on all threads (bitwise the same for any count).
+  static std::unique_ptr<ShiftedSolver> make(ShiftedMethod m, const System& sys, int models, double tolerance,
+                                             int parallel_unknowns);
   virtual ~ShiftedSolver() = default;
   double shift() const { return shift_; }
   const ShiftedStats& stats() const { return stats_; }

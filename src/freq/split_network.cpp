@@ -1,5 +1,6 @@
 #include "freq/split_network.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -50,15 +51,16 @@ Network network_at(const SplitNetwork& net, const std::vector<cplx>& z) {
 System assemble(const SplitNetwork& net, bool mass) {
   if (!(net.volume > 0)) throw std::runtime_error("linear response: the cell volume must be positive");
   System sys;
-  std::vector<Edge> edges;
   for (const auto& c : net.contacts)
-    if (carries(c)) edges.push_back({c.a, c.b, c.branch});
-  sys.dofs = number_dofs(net.particles, edges, net.contacts.size());
+    if (carries(c)) sys.edges.push_back({c.a, c.b, c.branch}), sys.stiff.push_back(c.kn0 != 0 || c.kt0 != 0);
+  sys.dofs = number_dofs(net.particles, sys.edges, net.contacts.size());
   const Dofs& d = sys.dofs;
   const int n = d.n, M = net.models;
   sys.has_mass = mass;
   sys.terms.resize(static_cast<std::size_t>(1 + M + (mass ? 1 : 0)));
   std::vector<std::vector<Eigen::Triplet<double>>> trip(sys.terms.size());
+  // every contact adds its 16 blocks of 3 × 3 to the aggregate term (and to the binder's, with one model)
+  for (std::size_t t = 0; t < std::min<std::size_t>(trip.size(), M == 1 ? 2 : 1); ++t) trip[t].reserve(144 * sys.edges.size());
   std::vector<Eigen::Triplet<double>> geo;
   for (auto& t : sys.terms) {
     t.F = Eigen::Matrix<double, Eigen::Dynamic, 6>::Zero(n, 6);
@@ -111,12 +113,14 @@ System assemble(const SplitNetwork& net, bool mass) {
     Eigen::SparseMatrix<double>& K = sys.terms[t].K;
     K.resize(n, n);
     K.setFromTriplets(trip[t].begin(), trip[t].end());
+    std::vector<Eigen::Triplet<double>>().swap(trip[t]);  // (at 10⁵ spheres a term's triplets are 1 GB)
     if (mass && t + 1 == sys.terms.size()) continue;
     double mean = 0;
     for (int i = 0; i < n; ++i) mean += std::abs(K.coeff(i, i));
     mean /= std::max(n, 1);
-    for (int i = 0; i < n; ++i) trip[t].emplace_back(i, i, kRegularisation * mean);
-    K.setFromTriplets(trip[t].begin(), trip[t].end());
+    Eigen::SparseMatrix<double> reg(n, n);
+    reg.setIdentity();
+    K += kRegularisation * mean * reg;
     K.prune([](Eigen::Index, Eigen::Index, double v) { return v != 0.0; });  // the blocks of contacts without this term
   }
   return sys;

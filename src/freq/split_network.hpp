@@ -53,6 +53,8 @@ struct System {
   std::vector<Term> terms;
   bool has_mass = false;
   Eigen::SparseMatrix<double> geometric;  // the initial-stress part of terms[0].K (indefinite)
+  std::vector<Edge> edges;                // the contacts with stiffness (the coarse level's aggregates)
+  std::vector<char> stiff;                // per edge: carries an aggregate spring (Type I)
 };
 System assemble(const SplitNetwork& net, bool mass);
 

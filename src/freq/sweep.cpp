@@ -126,9 +126,18 @@ CMat direct_solution(const System& sys, const std::vector<cplx>& c) {
                                          sys.dofs.n, lu.lastErrorMessage()));
   return lu.solve(F);
 }
+
+// Eigen's dense products on one thread while the sweep runs: its blocking depends on the thread count,
+// and with it the sums' rounding (the sparse products and the solves are parallel, bitwise the same).
+struct DenseProductsSerial {
+  int before = Eigen::nbThreads();
+  DenseProductsSerial() { Eigen::setNbThreads(1); }
+  ~DenseProductsSerial() { Eigen::setNbThreads(before); }
+};
 }  // namespace
 
 SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points, const SweepOptions& opt) {
+  const DenseProductsSerial serial;
   const auto t0 = Clock::now();
   for (const auto& p : points)
     if (static_cast<int>(p.z.size()) != net.models)
@@ -163,7 +172,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
                          (opt.solver == SweepSolver::Auto && sys.dofs.n > kDirectUnknowns);
   out.iterative = iterative;
   const auto solver = ShiftedSolver::make(iterative ? ShiftedMethod::Iterative : ShiftedMethod::Direct, sys, net.models,
-                                          0.1 * opt.tolerance);
+                                          0.1 * opt.tolerance, opt.parallel_unknowns);
   Mat V(sys.dofs.n, 0);
   Reduced red;
   // the iterative solves start from the Galerkin solution of A(s) x = b in the basis so far
@@ -188,7 +197,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
       const auto c = coefficients(sys, points[i]);
       ev[i] = evaluate(sys, c, V * reduced_solution(red, c), net.volume);
       done[i] = ev[i].residual <= opt.tolerance;
-      if (done[i]) ev[i].R = CMat();
+      ev[i].R = CMat();  // n × 6 complex a point: recomputed for the few the enrichment takes
     }
   };
   evaluate_open();
@@ -205,8 +214,10 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     std::vector<Mat> blocks;
     for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
       if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
+      const auto c = coefficients(sys, points[i]);
+      const CMat r = evaluate(sys, c, V * reduced_solution(red, c), net.volume).R;
       Mat R(sys.dofs.n, 12);
-      R << ev[i].R.real(), ev[i].R.imag();
+      R << r.real(), r.imag();
       blocks.push_back(solver->solve(R, guess));
     }
     if (!near) shifts.push_back(s), blocks.push_back(solver->pair(guess));

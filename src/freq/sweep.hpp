@@ -33,6 +33,9 @@ struct SweepOptions {
   int max_enrichments = 12;
   bool inertia = false;        // − ω² M
   SweepSolver solver = SweepSolver::Auto;
+  // iterative: from this many unknowns on, the products and solves run on all threads (below, starting
+  // the threads costs more than they save); bitwise the same results for any thread count
+  int parallel_unknowns = 20000;
 };
 
 struct SweepResult {

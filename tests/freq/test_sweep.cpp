@@ -7,6 +7,7 @@
 #include <random>
 
 #include <gmock/gmock.h>
+#include <omp.h>
 #include <gtest/gtest.h>
 
 #include "dem/engine.hpp"
@@ -111,6 +112,59 @@ TEST(Sweep, ANetworkThatLostItsContactsSaysHowManyParticlesFloat) {
       EXPECT_THAT(e.what(), ::testing::HasSubstr("all 27 particles float"));
     }
   }
+}
+
+// Two spheres joined only to each other float: held still and counted, the rest solved alike by both
+// solvers; a network cut by a plane without contacts (the z-periodic bonds removed: a slab) has no
+// stiffness across the cut and is refused by both, saying so.
+TEST(Sweep, AFloatingClusterIsHeldAndACutNetworkRefusedByBothSolvers) {
+  auto net = random_network(4, 7);
+  for (auto& c : net.contacts)
+    if ((c.a < 2 || c.b < 2) && !(c.a == 0 && c.b == 1)) c.kn0 = c.kt0 = c.gn = c.gt = 0;
+  const auto all = grid();
+  const std::vector<freq::SweepPoint> pts(all.begin() + 12, all.begin() + 18);  // a(T) = 1
+  freq::SweepOptions o;
+  o.solver = freq::SweepSolver::Direct;
+  const auto d = freq::sweep(net, pts, o);
+  o.solver = freq::SweepSolver::Iterative;
+  const auto it = freq::sweep(net, pts, o);
+  for (const auto* r : {&d, &it}) {
+    EXPECT_EQ(r->held, 2);
+    EXPECT_EQ(r->rattlers, 0);
+    EXPECT_EQ(r->dofs, 6 * 62 - 3);
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_LT(relative(it.C[i], d.C[i]), 1e-6) << i;
+
+  auto slab = random_network(4, 7);
+  for (auto& c : slab.contacts)
+    if (c.a / 16 == 3 && c.b / 16 == 0) c.kn0 = c.kt0 = c.gn = c.gt = 0;
+  for (auto solver : {freq::SweepSolver::Direct, freq::SweepSolver::Iterative}) {
+    o.solver = solver;
+    try {
+      (void)freq::sweep(slab, pts, o);
+      FAIL();
+    } catch (const std::runtime_error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("spans the cell in 2 directions only"));
+    }
+  }
+}
+
+// The iterative sweep (parallel products, solves and sums) gives the same bits on one thread and on two.
+TEST(Sweep, IterativeSweepIsBitwiseTheSameOnOneAndTwoThreads) {
+  const auto net = random_network(3, 5);
+  const auto all = grid();
+  const std::vector<freq::SweepPoint> pts(all.begin() + 12, all.begin() + 14);
+  freq::SweepOptions o;
+  o.solver = freq::SweepSolver::Iterative;
+  o.parallel_unknowns = 0;  // the parallel paths at any size
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = freq::sweep(net, pts, o);
+  omp_set_num_threads(2);
+  const auto two = freq::sweep(net, pts, o);
+  omp_set_num_threads(before);
+  EXPECT_EQ(one.iterations, two.iterations);
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_TRUE(one.C[i] == two.C[i]) << i;
 }
 
 namespace {
