@@ -99,6 +99,7 @@ void run_mc(McArgs& a) {
                                        {"factorisations", s.factorisations}, {"enrichments", s.enrichments},
                                        {"shift_solver", s.iterative ? "iterative" : "direct"},
                                        {"cg_iterations", s.iterations}, {"real_solves", s.solves},
+                                       {"coarse_unknowns", s.coarse},
                                        {"direct_solves", s.direct_solves}, {"tolerance", t.sweep.tolerance},
                                        {"seconds", s.seconds_total + r.seconds_linearise}}},
                            {"points", rows}};
@@ -185,9 +186,10 @@ void run_mc(McArgs& a) {
   fig.save(base + ".png");
   fig.save(base + ".svg");
   if (s.iterative)
-    fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} shifts preconditioned {:.2f} s, {} real solves in {} conjugate-"
-               "gradient iterations {:.2f} s, basis {})\n", r.points.size(), s.seconds_total + r.seconds_linearise,
-               r.seconds_linearise, s.factorisations, s.seconds_factor, s.solves, s.iterations, s.seconds_solve, s.basis);
+    fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} shifts preconditioned {:.2f} s (coarse level {} unknowns), {} "
+               "real solves in {} conjugate-gradient iterations {:.2f} s, basis {})\n", r.points.size(),
+               s.seconds_total + r.seconds_linearise, r.seconds_linearise, s.factorisations, s.seconds_factor, s.coarse,
+               s.solves, s.iterations, s.seconds_solve, s.basis);
   else
     fmt::print("{} points in {:.2f} s (linearise {:.2f} s, {} factorisations {:.2f} s, basis {}, {} direct)\n", r.points.size(),
                s.seconds_total + r.seconds_linearise, r.seconds_linearise, s.factorisations, s.seconds_factor, s.basis,

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
@@ -25,13 +24,13 @@ Sparse nonzero(Sparse A) {
   return A;
 }
 
-// The part of B within each group of spheres (owner: each sphere's group), the rest dropped.
-Sparse group_blocks(const Sparse& B, const Dofs& d, const std::vector<int>& group) {
+// Each sphere's own block of B (its translations and rotations together), the rest dropped.
+Sparse sphere_blocks(const Sparse& B, const Dofs& d) {
   std::vector<int> owner(static_cast<std::size_t>(B.rows()), -1);
   for (std::size_t i = 0; i < d.rot.size(); ++i)
     for (int j = 0; j < 3; ++j) {
-      if (d.rot[i] >= 0) owner[static_cast<std::size_t>(d.rot[i] + j)] = group[i];
-      if (d.trans[i] >= 0) owner[static_cast<std::size_t>(d.trans[i] + j)] = group[i];
+      if (d.rot[i] >= 0) owner[static_cast<std::size_t>(d.rot[i] + j)] = static_cast<int>(i);
+      if (d.trans[i] >= 0) owner[static_cast<std::size_t>(d.trans[i] + j)] = static_cast<int>(i);
     }
   std::vector<Eigen::Triplet<double>> t;
   for (Eigen::Index k = 0; k < B.outerSize(); ++k)
@@ -122,17 +121,14 @@ class DirectSolver final : public ShiftedSolver {
 class IterativeSolver final : public ShiftedSolver {
  public:
   IterativeSolver(const System& sys, int models, double tolerance, int parallel_unknowns)
-      : ShiftedSolver(sys, models), tol_(tolerance), par_(sys.dofs.n >= parallel_unknowns), agg_(nonzero(sys.terms[0].K - sys.geometric)) {
+      : ShiftedSolver(sys, models), tol_(tolerance), par_(sys.dofs.n >= parallel_unknowns),
+        blocks_(sphere_blocks(bsum_, sys.dofs)), agg_(nonzero(sys.terms[0].K - sys.geometric)) {
     const CoarseSpace cs = rigid_aggregates(sys.dofs, sys.edges, sys.stiff, kAggregate);
-    std::vector<int> sphere(sys.dofs.rot.size());
-    std::iota(sphere.begin(), sphere.end(), 0);
-    blocks_ = group_blocks(bsum_, sys.dofs, sphere);
     stats_.coarse = static_cast<int>(cs.P.cols());
     P_ = cs.P, Pt_ = cs.P.transpose();
     K0P_ = sys.terms[0].K * cs.P, BP_ = bsum_ * cs.P, GP_ = sys.geometric * cs.P;
     coarse_.cholmod().print = 0;
   }
-  int coarse_unknowns() const { return static_cast<int>(P_.cols()); }
   void prepare(double s) override {
     const auto t0 = Clock::now();
     shift_ = s;
@@ -158,6 +154,7 @@ class IterativeSolver final : public ShiftedSolver {
       if (without_geometric_ || sys_.geometric.nonZeros() == 0) not_definite(shift_);
       without_geometric_ = stats_.definite_without_initial_stress = true;
       build();
+      if (coarse_.info() != Eigen::Success) not_definite(shift_);
     }
     stats_.solves += static_cast<int>(rhs.cols());
     stats_.seconds_solve += since(t0);

@@ -247,6 +247,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   out.basis = static_cast<int>(V.cols());
   const ShiftedStats& st = solver->stats();
   out.factorisations = st.factorisations, out.iterations = st.iterations, out.solves = st.solves;
+  out.coarse = st.coarse;
   out.definite_without_initial_stress = st.definite_without_initial_stress;
   out.seconds_factor = st.seconds_factor, out.seconds_solve = st.seconds_solve;
   out.seconds_total = since(t0);

@@ -47,6 +47,7 @@ struct SweepResult {
   bool iterative = false;      // the shifts solved by conjugate gradients (factorisations: preconditioners built)
   long iterations = 0;         // conjugate-gradient iterations, all right-hand sides at once
   int solves = 0;              // real right-hand sides solved
+  int coarse = 0;              // unknowns of the iterative solves' coarse level
   bool definite_without_initial_stress = false;  // the shifts were factored without the initial-stress term
   double seconds_assembly = 0, seconds_factor = 0, seconds_solve = 0, seconds_total = 0;
 };
