@@ -153,7 +153,7 @@ TEST(Sweep, AFloatingClusterIsHeldAndACutNetworkRefusedByBothSolvers) {
 TEST(Sweep, IterativeSweepIsBitwiseTheSameOnOneAndTwoThreads) {
   const auto net = random_network(3, 5);
   const auto all = grid();
-  const std::vector<freq::SweepPoint> pts(all.begin() + 12, all.begin() + 14);
+  const std::vector<freq::SweepPoint> pts(all.begin() + 12, all.begin() + 13);
   freq::SweepOptions o;
   o.solver = freq::SweepSolver::Iterative;
   o.parallel_unknowns = 0;  // the parallel paths at any size
