@@ -4,8 +4,10 @@
 //   Iterative — conjugate gradients on all right-hand sides at once (one pass over A per iteration),
 //               preconditioned by P(s) = K_agg + s · blockdiag(Σ_m B_m): the aggregate springs exactly
 //               (the stiff part at a small binder modulus) and each sphere's own 6×6 block of the
-//               binder, factored by a simplicial LDLᵀ (the Type I network is sparse: little fill), so
-//               the memory is linear in n; started from the caller's guess (the reduced basis).
+//               binder, factored by a simplicial LDLᵀ (the Type I network is sparse: little fill), with
+//               a coarse level of the aggregates' rigid motions (freq/coarse_space.hpp, its Pᵀ A P
+//               factored by CHOLMOD) against the long waves, the two combined as balancing
+//               Neumann–Neumann; memory linear in n; started from the caller's guess (the reduced basis).
 // With the initial-stress term A(s) may be indefinite: the shift is then solved without that term
 // from then on (definite_without_initial_stress), as the factorisation does.
 #pragma once
