@@ -4,8 +4,10 @@
 //   Iterative — conjugate gradients on all right-hand sides at once (one pass over A per iteration),
 //               preconditioned by P(s) = K_agg + s · blockdiag(Σ_m B_m): the aggregate springs exactly
 //               (the stiff part at a small binder modulus) and each sphere's own 6×6 block of the
-//               binder, factored by a simplicial LDLᵀ (the Type I network is sparse: little fill), so
-//               the memory is linear in n; started from the caller's guess (the reduced basis).
+//               binder, factored by a simplicial LDLᵀ (the Type I network is sparse: little fill), with
+//               a coarse level of the aggregates' rigid motions (freq/coarse_space.hpp, its Pᵀ A P
+//               factored by CHOLMOD) against the long waves, the two combined as balancing
+//               Neumann–Neumann; memory linear in n; started from the caller's guess (the reduced basis).
 // With the initial-stress term A(s) may be indefinite: the shift is then solved without that term
 // from then on (definite_without_initial_stress), as the factorisation does.
 #pragma once
@@ -25,6 +27,7 @@ struct ShiftedStats {
   int factorisations = 0;      // shifts prepared (factorised, or preconditioned)
   long iterations = 0;         // conjugate-gradient iterations (iterative), summed over the solves
   int solves = 0;              // right-hand sides solved
+  int coarse = 0;              // unknowns of the coarse level (iterative)
   bool definite_without_initial_stress = false;
   double seconds_factor = 0, seconds_solve = 0;
 };
@@ -34,8 +37,10 @@ class ShiftedSolver {
   using Mat = Eigen::MatrixXd;
   // guess(A-shift, rhs): a starting solution (iterative only; may be empty for none).
   using Guess = std::function<Mat(double, const Mat&)>;
-  // tolerance: the relative residual of each column the iterative solve stops at.
-  static std::unique_ptr<ShiftedSolver> make(ShiftedMethod m, const System& sys, int models, double tolerance);
+  // tolerance: the relative residual of each column the iterative solve stops at; parallel_unknowns: from
+  // this many unknowns on, its products, sums and solves run on all threads (bitwise the same for any count).
+  static std::unique_ptr<ShiftedSolver> make(ShiftedMethod m, const System& sys, int models, double tolerance,
+                                             int parallel_unknowns);
   virtual ~ShiftedSolver() = default;
   double shift() const { return shift_; }
   const ShiftedStats& stats() const { return stats_; }

@@ -33,6 +33,9 @@ struct SweepOptions {
   int max_enrichments = 12;
   bool inertia = false;        // − ω² M
   SweepSolver solver = SweepSolver::Auto;
+  // iterative: from this many unknowns on, the products and solves run on all threads (below, starting
+  // the threads costs more than they save); bitwise the same results for any thread count
+  int parallel_unknowns = 20000;
 };
 
 struct SweepResult {
@@ -44,6 +47,7 @@ struct SweepResult {
   bool iterative = false;      // the shifts solved by conjugate gradients (factorisations: preconditioners built)
   long iterations = 0;         // conjugate-gradient iterations, all right-hand sides at once
   int solves = 0;              // real right-hand sides solved
+  int coarse = 0;              // unknowns of the iterative solves' coarse level
   bool definite_without_initial_stress = false;  // the shifts were factored without the initial-stress term
   double seconds_assembly = 0, seconds_factor = 0, seconds_solve = 0, seconds_total = 0;
 };
