@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "lab/dynamic_modulus.hpp"
 #include "lab/repeated_load.hpp"
 
 namespace asbal::lab {
@@ -20,8 +21,6 @@ CreepResult creep(dem::Engine& e, const CreepOptions& o) {
     throw std::invalid_argument(fmt::format("--dt {} s: expected a time step in (0, --duration]", o.dt_s));
   if (o.samples_per_decade < 1 || o.samples_per_decade > 1000)
     throw std::invalid_argument(fmt::format("--samples-per-decade {}: expected 1 to 1000", o.samples_per_decade));
-  if (!(o.density_factor > 0 && o.density_factor <= 1e6))
-    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", o.density_factor));
   CreepResult r;
   r.density_factor = apply_quasi_static_rule(e, 1 / o.dt_s, 1, o.step_fraction, o.density_factor);
   r.dt = e.time_step();

@@ -37,6 +37,17 @@ QuasiStaticStep quasi_static_step(const dem::Engine& e, double frequency_Hz, int
   return {dt, (dt / dt_e) * (dt / dt_e)};
 }
 
+double apply_quasi_static_rule(dem::Engine& e, double frequency_Hz, int steps, double step_fraction, double density_factor) {
+  if (!(density_factor > 0 && density_factor <= 1e6))
+    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", density_factor));
+  const QuasiStaticStep q = quasi_static_step(e, frequency_Hz, steps, step_fraction);
+  const double factor = q.density_factor * density_factor;
+  for (int t = 1; t <= dem::kTypes; ++t)
+    if (const double d = e.size_type(t).density; d > 0) e.set_density(t, d * factor);
+  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
+  return factor;
+}
+
 namespace {
 // Densities, FRACTION and damping as they were, put back when the test ends (or throws).
 struct Restore {
@@ -63,20 +74,11 @@ DynamicModulusResult dynamic_modulus(dem::Engine& e, const DynamicModulusOptions
                                             o.cycles, o.fit_cycles));
   if (o.steps_per_period < 20 || o.steps_per_period > 100000)
     throw std::invalid_argument(fmt::format("--steps-per-period {}: expected 20 to 100000", o.steps_per_period));
-  if (!(o.density_factor > 0 && o.density_factor <= 1e6))
-    throw std::invalid_argument(fmt::format("density factor {:g}: expected (0, 1e6]", o.density_factor));
 
   const double omega = 2 * std::numbers::pi * o.frequency_Hz;
   const Restore restore(e);
-  const QuasiStaticStep q = quasi_static_step(e, o.frequency_Hz, o.steps_per_period, o.step_fraction);
   DynamicModulusResult r;
-  r.density_factor = q.density_factor * o.density_factor;
-  for (int t = 1; t <= dem::kTypes; ++t) {
-    const auto& st = restore.s.sizes[static_cast<std::size_t>(t - 1)];
-    if (st.radius > 0) e.set_density(t, st.density * r.density_factor);
-  }
-  // The step at the heavier density is longer by sqrt(density_factor): the FRACTION brings it to Δt.
-  e.set_fraction(restore.s.fraction * q.dt / e.time_step());
+  r.density_factor = apply_quasi_static_rule(e, o.frequency_Hz, o.steps_per_period, o.step_fraction, o.density_factor);
   if (o.damping >= 0) e.set_damping(o.damping, o.frequency_Hz, true, false);
   r.dt = e.time_step();
   e.zero_strains();

@@ -40,6 +40,10 @@ struct QuasiStaticStep {
   double density_factor = 0;  // × every size type's density as it stands
 };
 QuasiStaticStep quasi_static_step(const dem::Engine& e, double frequency_Hz, int steps_per_period, double step_fraction);
+// The rule applied to the engine: Δt = 1/(steps · frequency) exactly, every density × the rule's factor
+// × density_factor (checked: (0, 1e6], named as the commands' --density-factor); returns the product of
+// the two factors.
+double apply_quasi_static_rule(dem::Engine& e, double frequency_Hz, int steps, double step_fraction, double density_factor);
 
 struct DynamicModulusSample {
   double t, e33, s33, s11, s22;     // s, -, Pa (tension positive)

@@ -24,15 +24,6 @@ double haversine(double t, double load_s, double deviator) {
   return deviator * s * s;
 }
 
-double apply_quasi_static_rule(dem::Engine& e, double frequency_Hz, int steps, double step_fraction, double density_factor) {
-  const QuasiStaticStep q = quasi_static_step(e, frequency_Hz, steps, step_fraction);
-  const double factor = q.density_factor * density_factor;
-  for (int t = 1; t <= dem::kTypes; ++t)
-    if (const double d = e.size_type(t).density; d > 0) e.set_density(t, d * factor);
-  e.set_fraction(e.settings().fraction * q.dt / e.time_step());
-  return factor;
-}
-
 PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s) {
   if (!(s.load_s > 0 && s.load_s <= 100))
     throw std::invalid_argument(fmt::format("--load {} s: expected a pulse duration in (0, 100] s", s.load_s));
@@ -40,8 +31,6 @@ PulseSteps apply_schedule(dem::Engine& e, const PulseSchedule& s) {
     throw std::invalid_argument(fmt::format("--rest {} s: expected a rest in [0, 100] s", s.rest_s));
   if (s.steps_per_load < 10 || s.steps_per_load > 100000)
     throw std::invalid_argument(fmt::format("--steps-per-pulse {}: expected 10 to 100000", s.steps_per_load));
-  if (!(s.density_factor > 0 && s.density_factor <= 1e6))
-    throw std::invalid_argument(fmt::format("--density-factor {}: expected a value in (0, 1e6]", s.density_factor));
   // The quasi-static rule of the dynamic-modulus test (lab/dynamic_modulus.hpp) at the pulse's frequency
   // 1/t_load: Δt = t_load/N exactly, the densities at the lightest the step allows, × density_factor.
   PulseSteps p;

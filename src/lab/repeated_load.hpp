@@ -74,10 +74,6 @@ std::vector<double> permanent_strain_rate(const std::vector<PulseCycle>& cycles)
 // The haversine pulse at t within a cycle of the schedule: σd sin²(π t/t_load) for t < t_load, else 0.
 double haversine(double t, double load_s, double deviator);
 
-// The quasi-static rule (lab/dynamic_modulus.hpp, quasi_static_step) applied to the engine: Δt =
-// 1/(steps · frequency) exactly, every density × the rule's factor × density_factor (> 0); returns the
-// product of the two factors.
-double apply_quasi_static_rule(dem::Engine& e, double frequency_Hz, int steps, double step_fraction, double density_factor);
 // Checks a schedule (the option names as the command's); sets the densities and the time step by the
 // quasi-static rule; returns the steps of a load and of a rest.
 struct PulseSteps {
