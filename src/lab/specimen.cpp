@@ -106,14 +106,13 @@ Specimen build_specimen(const MixDesign& mix, const SpecimenOptions& opt) {
            std::abs(e.measure().s0 + opt.pressure_Pa) < 0.02 * opt.pressure_Pa;
   };
   while (opt.skeleton ? !jammed() : model_vma() > rep.target_model_vma) {
-    if (rep.compaction_cycles >= opt.max_cycles && opt.skeleton)
-      throw std::runtime_error(fmt::format("compaction: the spheres have not jammed under {} kPa after {} cycles (model "
-                                           "VMA {:.4f}, mean stress {:.4g} Pa; raise the cycle budget)",
-                                           opt.pressure_Pa / 1e3, rep.compaction_cycles, model_vma(), e.measure().s0));
     if (rep.compaction_cycles >= opt.max_cycles)
-      throw std::runtime_error(fmt::format("compaction: model VMA {:.4f} after {} cycles, target {:.4f} (raise the "
-                                           "cycle budget or the pressure)", model_vma(), rep.compaction_cycles,
-                                           rep.target_model_vma));
+      throw std::runtime_error(
+          opt.skeleton ? fmt::format("compaction: the spheres have not jammed under {} kPa after {} cycles (model VMA "
+                                     "{:.4f}, mean stress {:.4g} Pa; raise the cycle budget)",
+                                     opt.pressure_Pa / 1e3, rep.compaction_cycles, model_vma(), e.measure().s0)
+                       : fmt::format("compaction: model VMA {:.4f} after {} cycles, target {:.4f} (raise the cycle "
+                                     "budget or the pressure)", model_vma(), rep.compaction_cycles, rep.target_model_vma));
     // Near the target, steps short enough not to pass it by more than one cycle's strain.
     const double remaining = std::log((1 - model_vma()) / (1 - rep.target_model_vma)) * -1;
     const long n_next = opt.skeleton ? opt.check_every
