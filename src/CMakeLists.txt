@@ -22,9 +22,11 @@ endfunction()
 asbal_component(rheology NLopt::nlopt nlohmann_json::nlohmann_json)
 asbal_component(plot PkgConfig::CAIRO)
 asbal_component(dem asbal_rheology OpenMP::OpenMP_CXX)
-# The vectorised contact law and motion must round as the scalar ones (no fused multiply-adds); errno and FP
-# traps are not used, which lets its selections vectorise.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/elastic_lanes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dem/motion.cpp PROPERTIES
+# The vectorised contact law and motion must round as the scalar ones, and the frequency domain's row
+# kernels alike in every clone (no fused multiply-adds); errno and FP traps are not used, which lets
+# their selections vectorise.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dem/elastic_lanes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dem/motion.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/freq/row_kernels.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 asbal_component(deck asbal_dem asbal_plot nlohmann_json::nlohmann_json)
 asbal_component(validation asbal_deck asbal_rheology asbal_plot)

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "freq/coarse_space.hpp"
+#include "freq/row_kernels.hpp"
 
 namespace asbal::freq {
 
@@ -16,8 +17,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 using Sparse = Eigen::SparseMatrix<double>;
-using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 Sparse nonzero(Sparse A) {
   A.prune([](Eigen::Index, Eigen::Index, double v) { return v != 0.0; });
@@ -40,30 +39,6 @@ Sparse sphere_blocks(const Sparse& B, const Dofs& d) {
   Sparse D(B.rows(), B.cols());
   D.setFromTriplets(t.begin(), t.end());
   return D;
-}
-
-// Y = A X for all k columns in one pass over A (rows independent: the same sums for any thread count).
-void multiply(const RowSparse& A, const RowMat& X, RowMat& Y, bool parallel) {
-  const Eigen::Index n = A.rows(), k = X.cols();
-  Y.resize(n, k);
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* val = A.valuePtr();
-#pragma omp parallel for schedule(static) if (parallel)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double* y = Y.data() + i * k;
-    for (Eigen::Index c = 0; c < k; ++c) y[c] = 0;
-    for (int p = outer[i]; p < outer[i + 1]; ++p) {
-      const double v = val[p];
-      const double* x = X.data() + static_cast<Eigen::Index>(inner[p]) * k;
-      for (Eigen::Index c = 0; c < k; ++c) y[c] += v * x[c];
-    }
-  }
-}
-RowMat multiply(const RowSparse& A, const RowMat& X, bool parallel) {
-  RowMat Y;
-  multiply(A, X, Y, parallel);
-  return Y;
 }
 
 // Σ over the rows of X∘Y per column, summed by fixed chunks of rows (the same for any thread count).
@@ -142,6 +117,7 @@ class IterativeSolver final : public ShiftedSolver {
     if (!analysed_) ldlt_.analyzePattern(P), analysed_ = true;
     ldlt_.factorize(P);
     if (ldlt_.info() != Eigen::Success) not_definite(s);
+    factor_ = LdltFactor::of(ldlt_);
     ++stats_.factorisations;
     stats_.seconds_factor += since(t0);
   }
@@ -173,19 +149,20 @@ class IterativeSolver final : public ShiftedSolver {
     if (!coarse_analysed_) coarse_.analyzePattern(Ac), coarse_analysed_ = true;
     coarse_.factorize(Ac);
   }
-  Mat coarse_solve(const RowMat& y) { return coarse_.solve(Mat(y)); }
+  RowMat coarse_solve(const RowMat& y) { return coarse_.solve(Mat(y)); }
   // The two-level preconditioner (balancing Neumann–Neumann): with Q = P Ac⁻¹ Pᵀ,
-  // z = (I − Q A) M⁻¹ (I − A Q) r + Q r, M = K_agg + s blockdiag(Σ B) (each column's triangular solves
-  // on its own: the same for any thread count).
-  RowMat precondition(const RowMat& R) {
-    const RowMat c1 = coarse_solve(multiply(Pt_, R, par_));
-    RowMat R1, Z(R.rows(), R.cols());
-    add_scaled(R1, R, multiply(AP_, c1, par_), Eigen::VectorXd::Constant(R.cols(), -1.0), par_);
-#pragma omp parallel for schedule(static) if (par_)
-    for (Eigen::Index c = 0; c < R.cols(); ++c) Z.col(c) = ldlt_.solve(Eigen::VectorXd(R1.col(c)));
-    const RowMat c2 = coarse_solve(multiply(APt_, Z, par_));
-    add_scaled(R1, Z, multiply(P_, RowMat(c1 - c2), par_), Eigen::VectorXd::Ones(R.cols()), par_);
-    return R1;
+  // z = (I − Q A) M⁻¹ (I − A Q) r + Q r, M = K_agg + s blockdiag(Σ B). Z must not be R; the n × k
+  // work is kept from call to call (fresh pages cost more than the arithmetic at 10⁵ spheres).
+  void precondition(const RowMat& R, RowMat& Z) {
+    const Eigen::VectorXd one = Eigen::VectorXd::Ones(R.cols());
+    multiply(Pt_, R, coarse_rhs_, par_);
+    const RowMat c1 = coarse_solve(coarse_rhs_);
+    multiply(AP_, c1, work_, par_);
+    add_scaled(Z, R, work_, -one, par_);
+    factor_.solve(Z, par_);
+    multiply(APt_, Z, coarse_rhs_, par_);
+    multiply(P_, RowMat(c1 - coarse_solve(coarse_rhs_)), work_, par_);
+    add_scaled(Z, Z, work_, one, par_);
   }
   // Conjugate gradients on every column at once; false at a direction of non-positive curvature.
   bool cg(const Mat& rhs, const Mat& x0, Mat& out) {
@@ -204,7 +181,9 @@ class IterativeSolver final : public ShiftedSolver {
       }
       return any;
     };
-    RowMat Z = precondition(R), P = Z;
+    RowMat Z;
+    precondition(R, Z);
+    RowMat P = Z;
     Eigen::VectorXd rz = column_dots(R, Z, par_);
     for (int it = 0; it < kMaxIterations && update_active(); ++it) {
       for (Eigen::Index c = 0; c < k; ++c)
@@ -220,7 +199,7 @@ class IterativeSolver final : public ShiftedSolver {
       }
       add_scaled(X, X, P, alpha, par_);  // element by element: in place
       add_scaled(R, R, Q, -alpha, par_);
-      Z = precondition(R);
+      precondition(R, Z);
       const Eigen::VectorXd rz1 = column_dots(R, Z, par_);
       Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
       for (Eigen::Index c = 0; c < k; ++c)
@@ -243,6 +222,8 @@ class IterativeSolver final : public ShiftedSolver {
   Eigen::CholmodSupernodalLLT<Sparse, Eigen::Lower> coarse_;
   bool coarse_analysed_ = false;
   Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt_;
+  LdltFactor factor_;  // ldlt_'s, for the solves of a block of columns at once
+  RowMat work_, coarse_rhs_;  // the preconditioner's
   bool analysed_ = false;
 };
 }  // namespace

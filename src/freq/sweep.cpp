@@ -8,6 +8,7 @@
 #include <Eigen/SparseLU>
 #include <fmt/core.h>
 
+#include "freq/row_kernels.hpp"
 #include "freq/shifted_solver.hpp"
 
 namespace asbal::freq {
@@ -44,14 +45,16 @@ struct Reduced {
   std::vector<Mat> K, F, S;  // Vᵀ K_t V, Vᵀ F_t, S_t V
 };
 // Brings the projection up to V's columns: only those from `red`'s size on are new (cost r·k·n, not r²·n).
-void project(const System& sys, const Mat& V, Reduced& red) {
+void project(const System& sys, const Mat& V, Reduced& red, bool parallel) {
   const auto r0 = red.K.empty() ? Eigen::Index(0) : red.K[0].rows(), r = V.cols(), k = r - r0;
   if (red.K.empty()) red.K.resize(sys.terms.size()), red.F.resize(sys.terms.size()), red.S.resize(sys.terms.size());
   if (k == 0) return;
   const auto Wn = V.rightCols(k);
+  const RowMat W = Wn;
+  RowMat KW;
   for (std::size_t t = 0; t < sys.terms.size(); ++t) {
     const Term& term = sys.terms[t];
-    const Mat KW = term.K * Wn;
+    multiply_symmetric(term.K, W, KW, parallel);
     const Mat VKW = V.transpose() * KW;  // r × k: the new columns (and, by symmetry, rows)
     Mat K = Mat::Zero(r, r);
     K.topLeftCorner(r0, r0) = red.K[t];
@@ -82,16 +85,17 @@ struct Evaluated {
   double residual = 0;
   CMat R;  // residual
 };
-Evaluated evaluate(const System& sys, const std::vector<cplx>& c, const CMat& U, double volume) {
+Evaluated evaluate(const System& sys, const std::vector<cplx>& c, const CMat& U, double volume, bool parallel) {
   const int n = sys.dofs.n;
-  const Mat Ur = U.real(), Ui = U.imag();
+  RowMat U2(n, 12), KU;
+  U2 << U.real(), U.imag();
   CMat R = CMat::Zero(n, 6), F = CMat::Zero(n, 6);
   Evaluated e;
   e.C.setZero();
   for (std::size_t t = 0; t < sys.terms.size(); ++t) {
     const Term& term = sys.terms[t];
-    const Mat KUr = term.K * Ur, KUi = term.K * Ui;
-    R += c[t] * (KUr.cast<cplx>() + cplx(0, 1) * KUi.cast<cplx>());
+    multiply_symmetric(term.K, U2, KU, parallel);  // K U, real and imaginary parts in one pass over K
+    R += c[t] * (KU.leftCols(6).cast<cplx>() + cplx(0, 1) * KU.rightCols(6).cast<cplx>());
     F += c[t] * term.F.cast<cplx>();
     e.C += c[t] * (term.C.cast<cplx>() + term.S.cast<cplx>() * U);
   }
@@ -171,6 +175,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   const bool iterative = opt.solver == SweepSolver::Iterative ||
                          (opt.solver == SweepSolver::Auto && sys.dofs.n > kDirectUnknowns);
   out.iterative = iterative;
+  const bool par = sys.dofs.n >= opt.parallel_unknowns;  // the sparse products on all threads
   const auto solver = ShiftedSolver::make(iterative ? ShiftedMethod::Iterative : ShiftedMethod::Direct, sys, net.models,
                                           0.1 * opt.tolerance, opt.parallel_unknowns);
   Mat V(sys.dofs.n, 0);
@@ -178,7 +183,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   // the iterative solves start from the Galerkin solution of A(s) x = b in the basis so far
   const ShiftedSolver::Guess guess = [&](double s, const Mat& b) -> Mat {
     if (V.cols() == 0) return {};
-    project(sys, V, red);
+    project(sys, V, red, par);
     Mat A = red.K[0];
     for (int m = 0; m < net.models; ++m) A += s * red.K[static_cast<std::size_t>(1 + m)];
     return V * A.ldlt().solve(V.transpose() * b);
@@ -191,11 +196,11 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   std::vector<Evaluated> ev(np);
   std::vector<bool> done(np, false);
   auto evaluate_open = [&] {
-    project(sys, V, red);
+    project(sys, V, red, par);
     for (std::size_t i = 0; i < np; ++i) {
       if (done[i]) continue;
       const auto c = coefficients(sys, points[i]);
-      ev[i] = evaluate(sys, c, V * reduced_solution(red, c), net.volume);
+      ev[i] = evaluate(sys, c, V * reduced_solution(red, c), net.volume, par);
       done[i] = ev[i].residual <= opt.tolerance;
       ev[i].R = CMat();  // n × 6 complex a point: recomputed for the few the enrichment takes
     }
@@ -215,7 +220,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
       if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
       const auto c = coefficients(sys, points[i]);
-      const CMat r = evaluate(sys, c, V * reduced_solution(red, c), net.volume).R;
+      const CMat r = evaluate(sys, c, V * reduced_solution(red, c), net.volume, par).R;
       Mat R(sys.dofs.n, 12);
       R << r.real(), r.imag();
       blocks.push_back(solver->solve(R, guess));
@@ -234,7 +239,7 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
             "the basis ({} vectors, {} unknowns, iterative solves); try more --shifts-per-decade",
             i + 1, ev[i].residual, opt.tolerance, out.enrichments, V.cols(), sys.dofs.n));
       const auto c = coefficients(sys, points[i]);
-      ev[i] = evaluate(sys, c, direct_solution(sys, c), net.volume);
+      ev[i] = evaluate(sys, c, direct_solution(sys, c), net.volume, par);
       out.direct[i] = true;
       ++out.direct_solves;
     }
