@@ -8,6 +8,7 @@
 #include <Eigen/SparseLU>
 #include <fmt/core.h>
 
+#include "freq/point_residual.hpp"
 #include "freq/row_kernels.hpp"
 #include "freq/shifted_solver.hpp"
 
@@ -77,36 +78,6 @@ std::vector<cplx> coefficients(const System& sys, const SweepPoint& p) {
   c.insert(c.end(), p.z.begin(), p.z.end());
   if (sys.has_mass) c.push_back(-p.omega * p.omega);
   return c;
-}
-
-// The stress of the unknowns U at coefficients c, and the relative residual of U (largest column).
-struct Evaluated {
-  Voigt C;
-  double residual = 0;
-  CMat R;  // residual
-};
-Evaluated evaluate(const System& sys, const std::vector<cplx>& c, const CMat& U, double volume, bool parallel) {
-  const int n = sys.dofs.n;
-  RowMat U2(n, 12), KU;
-  U2 << U.real(), U.imag();
-  CMat R = CMat::Zero(n, 6), F = CMat::Zero(n, 6);
-  Evaluated e;
-  e.C.setZero();
-  for (std::size_t t = 0; t < sys.terms.size(); ++t) {
-    const Term& term = sys.terms[t];
-    multiply_symmetric(term.K, U2, KU, parallel);  // K U, real and imaginary parts in one pass over K
-    R += c[t] * (KU.leftCols(6).cast<cplx>() + cplx(0, 1) * KU.rightCols(6).cast<cplx>());
-    F += c[t] * term.F.cast<cplx>();
-    e.C += c[t] * (term.C.cast<cplx>() + term.S.cast<cplx>() * U);
-  }
-  R -= F;
-  e.C /= volume;
-  double fmax = 0;
-  for (int s = 0; s < 6; ++s) fmax = std::max(fmax, F.col(s).norm());
-  for (int s = 0; s < 6; ++s)
-    e.residual = std::max(e.residual, R.col(s).norm() / std::max(F.col(s).norm(), 1e-14 * fmax + 1e-300));
-  e.R = std::move(R);
-  return e;
 }
 
 CMat reduced_solution(const Reduced& red, const std::vector<cplx>& c) {
@@ -195,14 +166,14 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   // A point once within the tolerance keeps its solution; the others are solved again in each larger basis.
   std::vector<Evaluated> ev(np);
   std::vector<bool> done(np, false);
+  PointResidual evaluate(sys, net.volume, par);
   auto evaluate_open = [&] {
     project(sys, V, red, par);
     for (std::size_t i = 0; i < np; ++i) {
       if (done[i]) continue;
       const auto c = coefficients(sys, points[i]);
-      ev[i] = evaluate(sys, c, V * reduced_solution(red, c), net.volume, par);
+      ev[i] = evaluate.in_basis(c, V, reduced_solution(red, c));
       done[i] = ev[i].residual <= opt.tolerance;
-      ev[i].R = CMat();  // n × 6 complex a point: recomputed for the few the enrichment takes
     }
   };
   evaluate_open();
@@ -220,10 +191,8 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
     for (std::size_t i = worst, k = 0; k < np && blocks.size() < 3; i = (i + 1) % np, ++k) {
       if (done[i] || std::abs(size[i] - s) > 0.1 * s) continue;
       const auto c = coefficients(sys, points[i]);
-      const CMat r = evaluate(sys, c, V * reduced_solution(red, c), net.volume, par).R;
-      Mat R(sys.dofs.n, 12);
-      R << r.real(), r.imag();
-      blocks.push_back(solver->solve(R, guess));
+      evaluate.in_basis(c, V, reduced_solution(red, c));
+      blocks.push_back(solver->solve(Mat(evaluate.residual()), guess));
     }
     if (!near) shifts.push_back(s), blocks.push_back(solver->pair(guess));
     const auto before = V.cols();
@@ -239,7 +208,10 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
             "the basis ({} vectors, {} unknowns, iterative solves); try more --shifts-per-decade",
             i + 1, ev[i].residual, opt.tolerance, out.enrichments, V.cols(), sys.dofs.n));
       const auto c = coefficients(sys, points[i]);
-      ev[i] = evaluate(sys, c, direct_solution(sys, c), net.volume, par);
+      const CMat u = direct_solution(sys, c);
+      RowMat U(sys.dofs.n, 12);
+      U << u.real(), u.imag();
+      ev[i] = evaluate(c, U);
       out.direct[i] = true;
       ++out.direct_solves;
     }
