@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/cell.hpp"
+#include "dem/contact_areas.hpp"
 #include "dem/contact_detection.hpp"
 #include "dem/deferred_sums.hpp"
 #include "dem/thread_balance.hpp"
@@ -25,6 +26,18 @@ struct PairTrouble {
     if (k < overlap) overlap = k, gap = g;
   }
 };
+
+// CONSTANTS FILM's factors on a binder's contact constants for radii ra, rb: A_pap/Lmin in the normal
+// direction, a third of it in shear; 1 and 1 under AS-GIVEN (or without Lmin).
+struct FilmFactors {
+  bool film = false;
+  double n = 1, s = 1;
+};
+inline FilmFactors film_factors(const Settings& st, const SurfacePair& sp, double ra, double rb) {
+  if (st.constants_mode != ConstantsMode::FromBinderFilm || !(sp.lmin > 0)) return {};
+  const double f = binder_area(ra, rb, sp.lmin) / sp.lmin;
+  return {true, f, f / 3};
+}
 
 struct FreeMotion;
 struct MovedBounds {  // of the particles contact_forces() moved

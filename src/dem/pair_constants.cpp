@@ -49,7 +49,8 @@ void Engine::Impl::prepare() {
           c.bond_strength = st.bond_strength;
           c.bond_softening = st.bond_softening;
           c.integration = st.integration;
-          if (st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0) {
+          const FilmFactors film = film_factors(st, sp, A.radius, B.radius);
+          if (film.film) {
             const double area = binder_area(A.radius, B.radius, sp.lmin);
             c.binder_n = from_binder_film(sp.bn, area, sp.lmin, false);
             c.binder_s = from_binder_film(sp.bs, area, sp.lmin, true);
@@ -58,12 +59,10 @@ void Engine::Impl::prepare() {
             c.binder_s = as_given(sp.bs);
           }
           // an active Prony series replaces its direction's Burgers constants
-          const bool film = st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0;
-          const double f = film ? binder_area(A.radius, B.radius, sp.lmin) / sp.lmin : 1.0;
           c.prony_n = sp.pn.active() ? sp.pn : PronyBinder{};
           c.prony_s = sp.ps.active() ? sp.ps : PronyBinder{};
-          c.prony_factor_n = sp.pn.active() ? f : 1.0;
-          c.prony_factor_s = sp.ps.active() && film ? f / 3 : 1.0;
+          c.prony_factor_n = sp.pn.active() ? film.n : 1.0;
+          c.prony_factor_s = sp.ps.active() ? film.s : 1.0;
           if (c.prony_n.active()) c.binder_n = {};
           if (c.prony_s.active()) c.binder_s = {};
           if (A.hertz || B.hertz) {  // a size type without HERTZ borrows the other's G, ν

@@ -38,15 +38,14 @@ double Engine::Impl::k_max(bool every_binder) const {
     for (int sb = 0; sb < kTypes; ++sb) {
       const SurfacePair& sp = st.pairs[sa][sb];
       if (any && !(surf[sa] && surf[sb])) continue;
-      const bool film = st.constants_mode == ConstantsMode::FromBinderFilm && sp.lmin > 0;
       for (int za = 0; za < kTypes; ++za)
         for (int zb = 0; zb < kTypes; ++zb) {
           const double ra = st.sizes[za].radius, rb = st.sizes[zb].radius;
           if ((any && !(size[za] && size[zb])) || !(ra > 0 && rb > 0)) continue;
-          const double f = film ? binder_area(ra, rb, sp.lmin) / sp.lmin : 1.0;
-          const bool counted = film || every_binder;
-          kmax = std::max({kmax, binder_instantaneous(sp.bn, sp.pn, f, counted),
-                           binder_instantaneous(sp.bs, sp.ps, film ? f / 3 : 1.0, counted)});
+          const FilmFactors f = film_factors(st, sp, ra, rb);
+          const bool counted = f.film || every_binder;
+          kmax = std::max({kmax, binder_instantaneous(sp.bn, sp.pn, f.n, counted),
+                           binder_instantaneous(sp.bs, sp.ps, f.s, counted)});
         }
     }
   return kmax;
