@@ -3,7 +3,7 @@
 // (freq::linear_response: assembly, one complex sparse LU, six solves, the stress sums);
 // BM_SweepT342 — the 30 points of the T 342 grid by the reduced-basis sweep (freq::sweep).
 // BM_SweepSpecimen — the T 342 grid on a saved specimen, ASBAL_FREQ_SPECIMEN=NAME.sav (skipped without),
-// ASBAL_FREQ_SOLVER=direct|iterative|auto (default auto: direct up to 150,000 unknowns).
+// ASBAL_FREQ_SOLVER=direct|iterative|auto (default auto: direct up to 20,000 unknowns).
 // Prints the unknowns, basis, factorisations (iterative: preconditioners), conjugate-gradient
 // iterations, real solves and the process's peak resident memory (MB).   bench_freq --benchmark_filter='/512$'   (the small ones)
 #include <benchmark/benchmark.h>

@@ -224,7 +224,7 @@ void add_lab_master_curve_command(CLI::App* lab) {
       ->check(CLI::Range(0.1, 10.0))->capture_default_str();
   mc->add_option("--solver", a->solver,
                  "the real shifted systems: direct (CHOLMOD), iterative (preconditioned conjugate gradients, memory linear "
-                 "in the size), auto (direct up to 150,000 unknowns)")
+                 "in the size), auto (direct up to 20,000 unknowns)")
       ->check(CLI::IsMember({"auto", "direct", "iterative"}))->capture_default_str();
   mc->add_flag("--binder-at-temperature", a->binder_at_temperature,
               "set the specimen's binder from --binder-model at --Tref (its Prony series, CONSTANTS FILM), as lab "

@@ -15,7 +15,7 @@
 namespace asbal::freq {
 
 namespace {
-constexpr int kDirectUnknowns = 150000;  // above: the factor's fill (about 0.7 GB at 60,000) outgrows the memory
+constexpr int kDirectUnknowns = 20000;  // above: the iterative solves are the faster (2x at 60,000 unknowns)
 using Mat = Eigen::MatrixXd;
 using CMat = Eigen::MatrixXcd;
 using Clock = std::chrono::steady_clock;

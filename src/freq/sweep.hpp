@@ -24,7 +24,7 @@ struct SweepPoint {
 
 // Direct: CHOLMOD factorisations of the real shifts; Iterative: preconditioned conjugate gradients
 // (memory linear in n, freq/shifted_solver.hpp), no complex direct fallback; Auto: direct up to
-// 150,000 unknowns.
+// 20,000 unknowns.
 enum class SweepSolver { Auto, Direct, Iterative };
 
 struct SweepOptions {
