@@ -85,9 +85,7 @@ template <int W>
 struct PickLdlt {
   static constexpr LdltFn fn = &ldlt_rows<W>;
 };
-}  // namespace
 
-namespace {
 void product(Index n, const int* outer, const int* inner, const double* val, const RowMat& X, RowMat& Y, bool parallel) {
   const Index k = X.cols();
   Y.resize(n, k);
