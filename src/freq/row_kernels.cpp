@@ -1,6 +1,7 @@
 #include "freq/row_kernels.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -117,8 +118,8 @@ void multiply_symmetric(const Eigen::SparseMatrix<double>& K, const RowMat& X, R
 
 LdltFactor LdltFactor::of(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>& f) {
   LdltFactor out;
-  out.L = f.matrixL().nestedExpression();
-  out.L.makeCompressed();
+  out.L = &f.matrixL().nestedExpression();
+  if (!out.L->isCompressed()) throw std::logic_error("LdltFactor: the factor is not compressed");
   out.inverse_d = f.vectorD().cwiseInverse();
   const auto n = static_cast<int>(out.inverse_d.size());
   out.perm = f.permutationP().size() ? Eigen::VectorXi(f.permutationP().indices()) : Eigen::VectorXi::LinSpaced(n, 0, n - 1);
@@ -136,7 +137,7 @@ void LdltFactor::solve(RowMat& B, bool parallel) {
     y.resize(static_cast<std::size_t>(n * w));
     for (Index i = 0; i < n; ++i)
       for (Index c = 0; c < w; ++c) y[static_cast<std::size_t>(perm[i] * w + c)] = B(i, c0 + c);
-    by_width<PickLdlt>(w)(L.outerIndexPtr(), L.innerIndexPtr(), L.valuePtr(), inverse_d.data(), n, y.data(), w);
+    by_width<PickLdlt>(w)(L->outerIndexPtr(), L->innerIndexPtr(), L->valuePtr(), inverse_d.data(), n, y.data(), w);
     for (Index i = 0; i < n; ++i)
       for (Index c = 0; c < w; ++c) B(i, c0 + c) = y[static_cast<std::size_t>(perm[i] * w + c)];
   }

@@ -21,9 +21,10 @@ void multiply_symmetric(const Eigen::SparseMatrix<double>& K, const RowMat& X, R
 
 // A factor P A Pᵀ = L D Lᵀ (L unit lower, its strict part column by column), as Eigen's SimplicialLDLT
 // keeps it; solve() overwrites B with A⁻¹ B, the columns in groups on all threads when parallel.
+// L is the factorisation's own: valid while it is, until its next factorize().
 struct LdltFactor {
-  Eigen::SparseMatrix<double> L;   // strictly lower, column-major
-  Eigen::VectorXd inverse_d;       // 1 / D
+  const Eigen::SparseMatrix<double>* L = nullptr;  // strictly lower, column-major, compressed
+  Eigen::VectorXd inverse_d;                       // 1 / D
   Eigen::VectorXi perm;            // (P b)[perm[i]] = b[i]
   static LdltFactor of(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>& f);
   void solve(RowMat& B, bool parallel);

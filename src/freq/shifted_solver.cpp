@@ -95,8 +95,8 @@ class DirectSolver final : public ShiftedSolver {
 
 class IterativeSolver final : public ShiftedSolver {
  public:
-  IterativeSolver(const System& sys, int models, double tolerance, int parallel_unknowns)
-      : ShiftedSolver(sys, models), tol_(tolerance), par_(sys.dofs.n >= parallel_unknowns),
+  IterativeSolver(const System& sys, int models, double tolerance, bool parallel)
+      : ShiftedSolver(sys, models), tol_(tolerance), par_(parallel),
         blocks_(sphere_blocks(bsum_, sys.dofs)), agg_(nonzero(sys.terms[0].K - sys.geometric)) {
     const CoarseSpace cs = rigid_aggregates(sys.dofs, sys.edges, sys.stiff, kAggregate);
     stats_.coarse = static_cast<int>(cs.P.cols());
@@ -253,9 +253,9 @@ ShiftedSolver::Mat ShiftedSolver::pair(const Guess& guess) {
 }
 
 std::unique_ptr<ShiftedSolver> ShiftedSolver::make(ShiftedMethod m, const System& sys, int models, double tolerance,
-                                                   int parallel_unknowns) {
+                                                   bool parallel) {
   if (m == ShiftedMethod::Direct) return std::make_unique<DirectSolver>(sys, models);
-  return std::make_unique<IterativeSolver>(sys, models, tolerance, parallel_unknowns);
+  return std::make_unique<IterativeSolver>(sys, models, tolerance, parallel);
 }
 
 }  // namespace asbal::freq

@@ -37,10 +37,10 @@ class ShiftedSolver {
   using Mat = Eigen::MatrixXd;
   // guess(A-shift, rhs): a starting solution (iterative only; may be empty for none).
   using Guess = std::function<Mat(double, const Mat&)>;
-  // tolerance: the relative residual of each column the iterative solve stops at; parallel_unknowns: from
-  // this many unknowns on, its products, sums and solves run on all threads (bitwise the same for any count).
+  // tolerance: the relative residual of each column the iterative solve stops at; parallel: its products,
+  // sums and solves on all threads (bitwise the same for any count).
   static std::unique_ptr<ShiftedSolver> make(ShiftedMethod m, const System& sys, int models, double tolerance,
-                                             int parallel_unknowns);
+                                             bool parallel);
   virtual ~ShiftedSolver() = default;
   double shift() const { return shift_; }
   const ShiftedStats& stats() const { return stats_; }

@@ -146,9 +146,9 @@ SweepResult sweep(const SplitNetwork& net, const std::vector<SweepPoint>& points
   const bool iterative = opt.solver == SweepSolver::Iterative ||
                          (opt.solver == SweepSolver::Auto && sys.dofs.n > kDirectUnknowns);
   out.iterative = iterative;
-  const bool par = sys.dofs.n >= opt.parallel_unknowns;  // the sparse products on all threads
+  const bool par = sys.dofs.n >= opt.parallel_unknowns;  // the products, sums and solves on all threads
   const auto solver = ShiftedSolver::make(iterative ? ShiftedMethod::Iterative : ShiftedMethod::Direct, sys, net.models,
-                                          0.1 * opt.tolerance, opt.parallel_unknowns);
+                                          0.1 * opt.tolerance, par);
   Mat V(sys.dofs.n, 0);
   Reduced red;
   // the iterative solves start from the Galerkin solution of A(s) x = b in the basis so far
