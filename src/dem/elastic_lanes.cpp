@@ -1,9 +1,13 @@
 // Built with -ffp-contract=off (src/CMakeLists.txt): no fused multiply-adds, so every clone
 // below rounds as the scalar law does, on any processor. Conditions are combined as 0/1 doubles and
 // every lane quantity is a double: so the vectoriser takes the whole body as selections of one width.
+// (Each clone inlines every function that takes or returns a group of lanes, below, law/'s
+// templates included: no call passes one.)
+#pragma GCC diagnostic ignored "-Wpsabi"
 #include "dem/elastic_lanes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -216,45 +220,102 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   out.trouble = trouble;
 }
 
-// The m branch columns from h (column j of lane i at h[j·kLanes + i]) of lanes 0 … n − 1 over the
-// step, driven by v, each lane's branches scaled by its factor s first (Scaled: the shear
-// components, law::prony_component) or not (the normal branches), as prony_branches() describes,
-// added to the lanes' four partial sums (law::prony_partial). Four columns a loop over the lanes:
-// a lane's drive, factor and selections are loaded once for the four.
-template <bool Kept, bool Scaled>
-__attribute__((always_inline)) inline void advance_columns(const law::PronyStep& e, int m, double* h, const double* v,
-                                                           const double* s, const ElasticLaneOutput::Prony& p, int n,
-                                                           double (&sum)[4][kLanes]) {
-  const auto branch = [&](int j, int i, double sv, double vv, bool on, bool kept) {
-    double* const c = h + j * kLanes + i;
-    const double h0 = *c;
-    double f;
+// A group of consecutive lanes taken as one number in the vector units: eight where the processor
+// has AVX-512 (its clone), four elsewhere (two vector operations of the AVX2 clone rather than the
+// element by element code GCC makes of eight there); single lanes (double) for the last of a run.
+// LaneOps<T> loads, stores and selects any of them (a group's selection as the bits of a mask: +0.0
+// where it is 0, as the lane's).
+using Group8 = double __attribute__((vector_size(8 * sizeof(double))));
+using Group4 = double __attribute__((vector_size(4 * sizeof(double))));
+#if defined(__x86_64__)
+const bool kGroupsOfEight = __builtin_cpu_supports("avx512f");
+#else
+const bool kGroupsOfEight = false;
+#endif
+template <class T>
+struct LaneOps {  // a group of sizeof(T) / sizeof(double) lanes
+  using Mask = decltype(T{} != T{});
+  static T load(const double* p) {
+    T x;
+    std::memcpy(&x, p, sizeof x);
+    return x;
+  }
+  static void store(double* p, const T& x) { std::memcpy(p, &x, sizeof x); }
+  static Mask nonzero(const double* p) { return load(p) != T{}; }
+  static T keep_if(const Mask& m, const T& x) { return std::bit_cast<T>(std::bit_cast<Mask>(x) & m); }
+  static T choose(const Mask& m, const T& a, const T& b) {
+    return std::bit_cast<T>((std::bit_cast<Mask>(a) & m) | (std::bit_cast<Mask>(b) & ~m));
+  }
+};
+template <>
+struct LaneOps<double> {  // one lane
+  using Mask = bool;
+  static double load(const double* p) { return *p; }
+  static void store(double* p, double x) { *p = x; }
+  static Mask nonzero(const double* p) { return *p != 0; }
+  static double keep_if(Mask m, double x) { return m ? x : 0.0; }
+  static double choose(Mask m, double a, double b) { return m ? a : b; }
+};
+
+// The m branch columns at h (column j at h[j·kLanes]) of one lane or a group of lanes (T) over the
+// step, driven by v, each scaled by the factor s first (Scaled: the shear components,
+// law::prony_component) or not (the normal branches), as prony_branches() describes: zero where not
+// on, as they were where kept (Kept). Returns their sum, law::prony_total of the four partial sums
+// (branch j in sum j mod 4, law::prony_partial), which stay in registers. The same columns of the
+// next block (ahead, or nullptr) are fetched into cache meanwhile.
+template <class T, bool Kept, bool Scaled>
+__attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e, int m, double* h, const T& v,
+                                                        const T& s, const typename LaneOps<T>::Mask& on,
+                                                        const typename LaneOps<T>::Mask& kept, const double* ahead) {
+  using O = LaneOps<T>;
+  const auto branch = [&](int j) {
+    double* const c = h + j * kLanes;
+    if (ahead) __builtin_prefetch(ahead + j * kLanes, 1);
+    const T h0 = O::load(c);
+    T f;
     if constexpr (Scaled)
-      f = law::prony_component(e, j, sv, h0, vv);
+      f = law::prony_component(e, j, s, h0, v);
     else
-      f = law::prony_branch(e, j, h0, vv);
-    const double g = on ? f : 0.0;
-    *c = Kept && kept ? h0 : g;
+      f = law::prony_branch(e, j, h0, v);
+    const T g = O::keep_if(on, f);
+    O::store(c, Kept ? O::choose(kept, h0, g) : g);
     return g;
   };
+  T s0{}, s1{}, s2{}, s3{};
   int j = 0;
-  for (; j + 4 <= m; j += 4) {  // (column j + q in partial sum q)
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      const double sv = Scaled ? s[i] : 0.0, vv = v[i];
-      const bool on = p.live[i] != 0, kept = p.act[i] == 0;
-      sum[0][i] += branch(j, i, sv, vv, on, kept);
-      sum[1][i] += branch(j + 1, i, sv, vv, on, kept);
-      sum[2][i] += branch(j + 2, i, sv, vv, on, kept);
-      sum[3][i] += branch(j + 3, i, sv, vv, on, kept);
-    }
+  for (; j + 4 <= m; j += 4) {
+    s0 += branch(j);
+    s1 += branch(j + 1);
+    s2 += branch(j + 2);
+    s3 += branch(j + 3);
   }
-  for (; j < m; ++j) {
-    double* const to = sum[law::prony_partial(j)];
-#pragma omp simd
-    for (int i = 0; i < n; ++i)
-      to[i] += branch(j, i, Scaled ? s[i] : 0.0, v[i], p.live[i] != 0, p.act[i] == 0);
-  }
+  if (j < m) s0 += branch(j);
+  if (j + 1 < m) s1 += branch(j + 1);
+  if (j + 2 < m) s2 += branch(j + 2);
+  return law::prony_total(s0, s1, s2, s3);
+}
+
+// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4): the normal branches, then the
+// shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear ones as components in
+// the frame). H: the run's column 0; ahead: the next block's, or nullptr.
+template <class T, bool Kept>
+__attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& en, const law::PronyStep& es,
+                                                         double* H, const double* ahead, int i,
+                                                         ElasticLaneOutput& out) {
+  using O = LaneOps<T>;
+  const ElasticLaneOutput::Prony& p = out.prony;
+  const int pn = en.m, ps = es.m;
+  const auto on = O::nonzero(p.live + i);
+  const auto kept = Kept ? !O::nonzero(p.act + i) : typename O::Mask{};
+  const auto next = [&](int c) { return ahead && i % 8 == 0 ? ahead + c * kLanes + i : nullptr; };  // (a line)
+  O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, H + i, O::load(p.vn + i), T{}, on, kept, next(0)));
+  if (ps == 0) return;
+  const int c1 = pn + law::kFactor + 1, c2 = c1 + ps;  // the columns of the components along e1, e2
+  const T s = O::load(p.s + i);
+  O::store(out.pg[1] + i,
+           advance_columns<T, Kept, true>(es, ps, H + c1 * kLanes + i, O::load(p.v[0] + i), s, on, kept, next(c1)));
+  O::store(out.pg[2] + i,
+           advance_columns<T, Kept, true>(es, ps, H + c2 * kLanes + i, O::load(p.v[1] + i), s, on, kept, next(c2)));
 }
 
 // The Prony branches of a run, column by column across its lanes (a run lies within one block of the
@@ -290,15 +351,11 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     fresh = std::max(fresh, p.fresh[i]);
     p.inv1[i] = law::Turn(in.nx[k0 + i], in.ny[k0 + i], in.nz[k0 + i], out.n[0][i], out.n[1][i], out.n[2][i]).inv1;
     p.vn[i] = law::prony_drive(out.pf[0][i], out.vn[i]);
-    for (int c = 0; c < 3; ++c)
-      for (int q = 0; q < 4; ++q) p.sum[c][q][i] = 0;
   }
   if (fresh != 0)  // (a few lanes a run at most: new contacts)
     for (int i = 0; i < n; ++i)
       if (p.fresh[i] != 0) law::clear_branches(H + i, w, kLanes);
   // (a lane that is not turned keeps its branches as they are; out of range, or out of Lmin: zero)
-  for (int j = 0; j < pn; ++j) fetch(j);
-  advance_columns<Kept, false>(en, pn, H, p.vn, nullptr, p, n, p.sum[0]);
   if (ps > 0) {
     // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
     double* const ex = H + pn * kLanes;
@@ -328,17 +385,19 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
       p.v[1][i] = law::prony_drive(out.pf[1][i], f.along2(tx, ty, tz));
     }
   }
-  // the components along e1, then along e2
-  for (int c = 0; c < 2 * ps; ++c) fetch(pn + law::kFactor + 1 + c);
-  double* const comps = H + (pn + law::kFactor + 1) * kLanes;
-  advance_columns<Kept, true>(es, ps, comps, p.v[0], p.s, p, n, p.sum[1]);
-  advance_columns<Kept, true>(es, ps, comps + ps * kLanes, p.v[1], p.s, p, n, p.sum[2]);
+  // the branches, a group of lanes at a time, then the last lanes one by one
+  const double* const ahead_run = ahead ? ahead + k0 % kLanes : nullptr;
+  int g = 0;
+  if (kGroupsOfEight)
+    for (; g + 8 <= n; g += 8) advance_lanes<Group8, Kept>(en, es, H, ahead_run, g, out);
+  else
+    for (; g + 4 <= n; g += 4) advance_lanes<Group4, Kept>(en, es, H, ahead_run, g, out);
+  for (; g < n; ++g) advance_lanes<double, Kept>(en, es, H, nullptr, g, out);
+  // the shear sums from the frame's components to x, y, z
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
-    out.pg[0][i] = law::prony_total(p.sum[0][0][i], p.sum[0][1][i], p.sum[0][2][i], p.sum[0][3][i]);
     if (ps > 0) {
-      const double a = law::prony_total(p.sum[1][0][i], p.sum[1][1][i], p.sum[1][2][i], p.sum[1][3][i]);
-      const double b = law::prony_total(p.sum[2][0][i], p.sum[2][1][i], p.sum[2][2][i], p.sum[2][3][i]);
+      const double a = out.pg[1][i], b = out.pg[2][i];
       const law::ShearFrame f{p.e[0][i], p.e[1][i], p.e[2][i], p.e[3][i], p.e[4][i], p.e[5][i]};
       out.pg[1][i] = f.x(a, b);
       out.pg[2][i] = f.y(a, b);

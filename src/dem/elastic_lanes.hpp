@@ -70,7 +70,6 @@ struct ElasticLaneOutput {
     alignas(64) double e[6][kLanes], v[2][kLanes];  // e1, e2 (law::ShearFrame); the drives along them
     alignas(64) double vn[kLanes];                  // the normal branches' drive (law::prony_drive)
     alignas(64) double s[kLanes], inv1[kLanes];     // the shear factor as stored; the turn's 1/(1 + o·n)
-    alignas(64) double sum[3][4][kLanes];  // normal, along e1, along e2; partial sum (prony_partial)
   } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite

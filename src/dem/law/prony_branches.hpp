@@ -91,8 +91,9 @@ inline void turn_branches(const Turn& turn, bool flipped, double ox, double oy, 
 }
 
 // One shear branch component over the step: its factor s taken in, driven by v.
-inline double prony_component(const PronyStep& e, int j, double s, double f, double v) {
-  return prony_branch(e, j, s * f, v);
+template <class T>
+inline T prony_component(const PronyStep& e, int j, const T& s, const T& f, const T& v) {
+  return prony_branch(e, j, T(s * f), v);
 }
 
 // The drives of a direction's branches: its factor (LawConstants::prony_factor_n, _s) times the

@@ -76,13 +76,20 @@ inline PronyStep prony_step(const PronyBinder& p, double dt) {
   return e;
 }
 
-// One branch over the step, driven by v: f ← a_j f − b_j v.
-inline double prony_branch(const PronyStep& e, int j, double f, double v) { return e.a[j] * f - e.b[j] * v; }
+// One branch over the step, driven by v: f ← a_j f − b_j v (T: a double, or a vector of lanes'
+// doubles, elastic_lanes.cpp).
+template <class T>
+inline T prony_branch(const PronyStep& e, int j, const T& f, const T& v) {
+  return e.a[j] * f - e.b[j] * v;
+}
 
 // The sum of branch forces in one fixed order, four partial sums (branch j in sum j mod 4), then
 // (s0 + s1) + (s2 + s3): every path rounds alike, and the adds do not wait on each other.
 inline int prony_partial(int j) { return j & 3; }
-inline double prony_total(double s0, double s1, double s2, double s3) { return (s0 + s1) + (s2 + s3); }
+template <class T>
+inline T prony_total(const T& s0, const T& s1, const T& s2, const T& s3) {
+  return (s0 + s1) + (s2 + s3);
+}
 struct PronySum {
   double s[4] = {0, 0, 0, 0};
   void add(int j, double f) { s[prony_partial(j)] += f; }
