@@ -89,6 +89,8 @@ void Engine::Impl::prepare() {
         }
     }
   if (!lanes || step <= 0 || !vector_law) lane_pair = -1;
+  // (the scalar law zeroes them at its first step with a Prony element; the lanes do not touch them)
+  if (lane_pair >= 0 && prony_columns(constants[lane_pair]) > 0) store.binder.clear_kelvin();
 }
 
 }  // namespace asbal::dem

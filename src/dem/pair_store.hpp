@@ -4,6 +4,7 @@
 // the lower index a with b ascending, so the contacts, read in pair order, are sorted by (a, b).
 #pragma once
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <vector>
@@ -89,6 +90,9 @@ struct BinderArrays {
   }
   void clear() {
     for (auto* v : {&fn, &uk, &fsx, &fsy, &fsz, &ukx, &uky, &ukz}) *v = {};
+  }
+  void clear_kelvin() {  // (for the Prony lanes, which leave them alone: a Prony element has none)
+    for (auto* v : {&uk, &ukx, &uky, &ukz}) std::fill(v->begin(), v->end(), 0.0);
   }
 };
 

@@ -291,6 +291,26 @@ TEST(ContactProny, LanesMatchTheScalarLoopWithTensionAndCohesion) {
 }
 TEST(ContactProny, LanesMatchTheScalarLoopWithStiffnessDamping) { lanes_match([](Engine&) {}); }
 
+// A Burgers run leaves Kelvin displacements in its contacts; with the Prony binder set in its place
+// the lanes leave them alone (prepare() zeroes them) and the scalar loop zeroes them at its first
+// step: the two runs stay the same, bitwise.
+TEST(ContactProny, LanesMatchTheScalarLoopAfterABurgersRun) {
+  static const Packing p = testing::dense_packing(200);
+  const auto burgers_then_prony = [](bool lanes) {
+    Engine e = bench_engine(p, BenchMode::Binder);
+    e.set_fraction(0.1);
+    e.set_grid(-20, -20, -20, 30, 0, 0);  // 1/s
+    e.cycle(testing::kSanitized ? 20 : 100);
+    const PronyBinder pn = bench_prony();
+    e.set_binder_prony(1, 1, pn, scaled(pn, 0.5));
+    EngineTesting::set_vector_law(e, lanes);
+    e.cycle(testing::kSanitized ? 20 : 100);
+    EXPECT_EQ(EngineTesting::vector_law_ran(e), lanes);
+    return e.serialize();
+  };
+  EXPECT_TRUE(burgers_then_prony(true) == burgers_then_prony(false));
+}
+
 // Two sizes with CONSTANTS FILM: pair types that differ only in their Prony factors (A_pap/Lmin of
 // the two radii) run in the same lanes, each lane driven by its own factor; the bench's strengths
 // given as moduli (× Lmin/A_pap of the larger spheres), against the scalar loop bitwise.
