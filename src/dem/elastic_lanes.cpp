@@ -92,9 +92,10 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     double bf0 = 0, bu0 = 0, gx0 = 0, gy0 = 0, gz0 = 0, hx0 = 0, hy0 = 0, hz0 = 0;  // (as stored)
     if constexpr (binder) {
       const double was = last != 0 ? 1.0 : 0.0;
-      gx0 = BX[i], gy0 = BY[i], gz0 = BZ[i];
+      gx0 = BX[i], gy0 = BY[i], gz0 = BZ[i];  // (a Prony element has no Kelvin displacements)
+      if constexpr (!prony) hx0 = KX[i], hy0 = KY[i], hz0 = KZ[i];
       bf0 = BF[i];
-      if constexpr (!prony) hx0 = KX[i], hy0 = KY[i], hz0 = KZ[i], bu0 = BU[i];
+      if constexpr (!prony) bu0 = BU[i];
       if constexpr (prony) {
         gn = out.pg[0][i], gx = out.pg[1][i], gy = out.pg[2][i], gz = out.pg[3][i];
       } else {
@@ -173,11 +174,11 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = drop ? 0.0 : (scale ? fz + gz : sz1);
       BF[i] = kept ? bf0 : gn;
+      if constexpr (!prony) BU[i] = kept ? bu0 : gu;
       BX[i] = kept ? gx0 : gx;
       BY[i] = kept ? gy0 : gy;
       BZ[i] = kept ? gz0 : gz;
-      if constexpr (!prony) {  // (the Prony element has no Kelvin displacements)
-        BU[i] = kept ? bu0 : gu;
+      if constexpr (!prony) {
         KX[i] = kept ? hx0 : hx;
         KY[i] = kept ? hy0 : hy;
         KZ[i] = kept ? hz0 : hz;
