@@ -299,9 +299,10 @@ __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e,
   return law::prony_total(s0, s1, s2, s3);
 }
 
-// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4): the normal branches, then the
-// shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear ones as components in
-// the frame). H: the run's column 0; ahead: the next block's, or nullptr.
+// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4): the normal branches,
+// then the shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear ones as
+// components in the frame). H: the run's column 0; ahead: the next block's (each of its columns
+// fetched a line a group as this block's are stepped: a burst of them at once stalls), or nullptr.
 template <class T, bool Kept>
 __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& en, const law::PronyStep& es,
                                                          double* H, const double* ahead, int i,
@@ -314,6 +315,8 @@ __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& e
   const auto next = [&](int c) { return ahead && i % 8 == 0 ? ahead + c * kLanes + i : nullptr; };  // (a line)
   O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, H + i, O::load(p.vn + i), T{}, on, kept, next(0)));
   if (ps == 0) return;
+  if (const double* f = next(pn))  // (the frame and the factor)
+    for (int c = 0; c <= law::kFactor; ++c) __builtin_prefetch(f + c * kLanes, 1);
   const int c1 = pn + law::kFactor + 1, c2 = c1 + ps;  // the columns of the components along e1, e2
   const T s = O::load(p.s + i);
   O::store(out.pg[1] + i,
@@ -340,10 +343,6 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
   // the next block's columns fetched into cache as this one's are stepped (no further than the list)
   const long next = (k0 / kLanes + 1) * kLanes * static_cast<long>(in.prony_width);
   const double* const ahead = next < in.prony_size ? in.prony + next : nullptr;
-  const auto fetch = [&](int c) {
-    if (ahead)
-      for (int l = 0; l < kLanes; l += 8) __builtin_prefetch(ahead + c * kLanes + l, 1);
-  };
   double fresh = 0;
 #pragma omp simd reduction(max : fresh)
   for (int i = 0; i < n; ++i) {
@@ -366,7 +365,6 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     double* const ey = ex + kLanes;
     double* const ez = ey + kLanes;
     double* const sf = H + (pn + law::kFactor) * kLanes;
-    for (int c = 0; c <= law::kFactor; ++c) fetch(pn + c);
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
       const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
