@@ -232,7 +232,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
 using Group8 = double __attribute__((vector_size(8 * sizeof(double))));
 using Group4 = double __attribute__((vector_size(4 * sizeof(double))));
 #if defined(__x86_64__)
-const bool kGroupsOfEight = __builtin_cpu_supports("avx512f");
+const bool kGroupsOfEight = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f"));  // (a static initialiser)
 #else
 const bool kGroupsOfEight = false;
 #endif
