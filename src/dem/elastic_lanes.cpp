@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "dem/cell.hpp"
 #include "dem/contact_detection.hpp"
@@ -25,7 +26,8 @@
 
 namespace asbal::dem {
 
-static_assert(kHistoryBlock == kLanes, "a run of lanes is a block of the history columns, or part of one");
+static_assert(kLanes % kHistoryBlock == 0 && kHistoryBlock % 8 == 0,
+              "a run of lanes is whole blocks of the history columns, or part of one; a block is groups of lanes");
 
 namespace {
 
@@ -261,20 +263,37 @@ struct LaneOps<double> {  // one lane
   static double choose(Mask m, double a, double b) { return m ? a : b; }
 };
 
-// The m branch columns at h (column j at h[j·kLanes]) of one lane or a group of lanes (T) over the
-// step, driven by v, each scaled by the factor s first (Scaled: the shear components,
+// The lanes of a run by blocks of the store's history columns (pair_store.hpp): f(i, m, h) for lanes
+// i … i + m − 1 of one block, h their column 0 (column c of lane i + l at h[c·kHistoryBlock + l]); m
+// is a constant (std::integral_constant) for a whole block, the common case.
+using WholeBlock = std::integral_constant<int, kHistoryBlock>;
+template <class F>
+__attribute__((always_inline)) inline void for_blocks(const ElasticLaneInput& in, int k0, int n, F&& f) {
+  for (int i = 0; i < n;) {
+    const int m = std::min(kHistoryBlock - (k0 + i) % kHistoryBlock, n - i);
+    double* const h = in.prony + history_index(k0 + i, in.prony_width);
+    if (m == kHistoryBlock)
+      f(i, WholeBlock{}, h);
+    else
+      f(i, m, h);
+    i += m;
+  }
+}
+
+// The m branch columns at h (column j at h[j·kHistoryBlock]) of one lane or a group of lanes (T) over
+// the step, driven by v, each scaled by the factor s first (Scaled: the shear components,
 // law::prony_component) or not (the normal branches), as prony_branches() describes: zero where not
 // on, as they were where kept (Kept). Returns their sum, law::prony_total of the four partial sums
 // (branch j in sum j mod 4, law::prony_partial), which stay in registers. The same columns of the
-// next block (ahead, or nullptr) are fetched into cache meanwhile.
+// next run's block (ahead, or nullptr) are fetched into cache meanwhile.
 template <class T, bool Kept, bool Scaled>
 __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e, int m, double* h, const T& v,
                                                         const T& s, const typename LaneOps<T>::Mask& on,
                                                         const typename LaneOps<T>::Mask& kept, const double* ahead) {
   using O = LaneOps<T>;
   const auto branch = [&](int j) {
-    double* const c = h + j * kLanes;
-    if (ahead) __builtin_prefetch(ahead + j * kLanes, 1);
+    double* const c = h + j * kHistoryBlock;
+    if (ahead) __builtin_prefetch(ahead + j * kHistoryBlock, 1);
     const T h0 = O::load(c);
     T f;
     if constexpr (Scaled)
@@ -299,50 +318,45 @@ __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e,
   return law::prony_total(s0, s1, s2, s3);
 }
 
-// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4): the normal branches,
-// then the shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear ones as
-// components in the frame). H: the run's column 0; ahead: the next block's (each of its columns
-// fetched a line a group as this block's are stepped: a burst of them at once stalls), or nullptr.
+// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4), h its column 0: the
+// normal branches, then the shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear
+// ones as components in the frame). ahead: the same lanes' column 0 in the next run's block (each of
+// its lines fetched as this group's are stepped), or nullptr.
 template <class T, bool Kept>
 __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& en, const law::PronyStep& es,
-                                                         double* H, const double* ahead, int i,
+                                                         double* h, const double* ahead, int i,
                                                          ElasticLaneOutput& out) {
   using O = LaneOps<T>;
   const ElasticLaneOutput::Prony& p = out.prony;
   const int pn = en.m, ps = es.m;
   const auto on = O::nonzero(p.live + i);
   const auto kept = Kept ? !O::nonzero(p.act + i) : typename O::Mask{};
-  const auto next = [&](int c) { return ahead && i % 8 == 0 ? ahead + c * kLanes + i : nullptr; };  // (a line)
-  O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, H + i, O::load(p.vn + i), T{}, on, kept, next(0)));
+  const auto next = [&](int c) { return ahead ? ahead + c * kHistoryBlock : nullptr; };
+  O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, h, O::load(p.vn + i), T{}, on, kept, next(0)));
   if (ps == 0) return;
   if (const double* f = next(pn))  // (the frame and the factor)
-    for (int c = 0; c <= law::kFactor; ++c) __builtin_prefetch(f + c * kLanes, 1);
+    for (int c = 0; c <= law::kFactor; ++c) __builtin_prefetch(f + c * kHistoryBlock, 1);
   const int c1 = pn + law::kFactor + 1, c2 = c1 + ps;  // the columns of the components along e1, e2
   const T s = O::load(p.s + i);
-  O::store(out.pg[1] + i,
-           advance_columns<T, Kept, true>(es, ps, H + c1 * kLanes + i, O::load(p.v[0] + i), s, on, kept, next(c1)));
-  O::store(out.pg[2] + i,
-           advance_columns<T, Kept, true>(es, ps, H + c2 * kLanes + i, O::load(p.v[1] + i), s, on, kept, next(c2)));
+  O::store(out.pg[1] + i, advance_columns<T, Kept, true>(es, ps, h + c1 * kHistoryBlock, O::load(p.v[0] + i), s,
+                                                         on, kept, next(c1)));
+  O::store(out.pg[2] + i, advance_columns<T, Kept, true>(es, ps, h + c2 * kHistoryBlock, O::load(p.v[1] + i), s,
+                                                         on, kept, next(c2)));
 }
 
-// The Prony branches of a run, column by column across its lanes (a run lies within one block of the
-// store's history columns: history_index), as asbal_forces steps them: a new contact's zeroed, a
-// contact out of Lmin cleared, the shear frame turned with the normal, all advanced; their sums
-// to out.pg for the law's pass. A lane out of range is left zero (its history is not read: it is a
-// new contact when it comes back); Kept: some lane is to be redone, and keeps its branches as they
-// were, for the redo.
+// The Prony branches of a run, a block of lanes at a time, as asbal_forces steps them: a new
+// contact's zeroed, a contact out of Lmin cleared, the shear frame turned with the normal, all
+// advanced; their sums to out.pg for the law's pass. A lane out of range is left zero (its history is
+// not read: it is a new contact when it comes back); Kept: some lane is to be redone, and keeps its
+// branches as they were, for the redo.
 template <bool Kept>
 __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput& in, int k0, int n,
                                                           ElasticLaneOutput& out) {
   const law::PronyStep& en = *in.prony_n;
   const law::PronyStep& es = *in.prony_s;
   const int pn = en.m, ps = es.m, w = law::prony_width(pn, ps);  // (= in.prony_width: one pair type)
-  double* const H = in.prony + history_index(k0, in.prony_width);  // column c of lane i at H[c·kLanes + i]
   const double lmin = in.lmin;
   ElasticLaneOutput::Prony& p = out.prony;
-  // the next block's columns fetched into cache as this one's are stepped (no further than the list)
-  const long next = (k0 / kLanes + 1) * kLanes * static_cast<long>(in.prony_width);
-  const double* const ahead = next < in.prony_size ? in.prony + next : nullptr;
   double fresh = 0;
 #pragma omp simd reduction(max : fresh)
   for (int i = 0; i < n; ++i) {
@@ -357,44 +371,55 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
   }
   if (fresh != 0)  // (a few lanes a run at most: new contacts)
     for (int i = 0; i < n; ++i)
-      if (p.fresh[i] != 0) law::clear_branches(H + i, w, kLanes);
+      if (p.fresh[i] != 0) law::clear_branches(in.prony + history_index(k0 + i, w), w, kHistoryBlock);
   // (a lane that is not turned keeps its branches as they are; out of range, or out of Lmin: zero)
-  if (ps > 0) {
-    // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
-    double* const ex = H + pn * kLanes;
-    double* const ey = ex + kLanes;
-    double* const ez = ey + kLanes;
-    double* const sf = H + (pn + law::kFactor) * kLanes;
+  if (ps > 0)  // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
+    for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+      const int m = block;
+      double* const ex = h + pn * kHistoryBlock;
+      double* const ey = ex + kHistoryBlock;
+      double* const ez = ey + kHistoryBlock;
+      double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
 #pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
-      const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
-      const bool turned = (out.last[i] != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
-      const double x0 = ex[i], y0 = ey[i], z0 = ez[i], s0 = sf[i];
-      double x = x0, y = y0, z = z0;
-      law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
-      const law::ShearFrame f = law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
-      const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
-      ex[i] = kept ? x0 : (live ? f.ax : 0.0);
-      ey[i] = kept ? y0 : (live ? f.ay : 0.0);
-      ez[i] = kept ? z0 : (live ? f.az : 0.0);
-      sf[i] = kept ? s0 : (live ? 1.0 : 0.0);
-      p.s[i] = s0;
-      p.e[0][i] = f.ax, p.e[1][i] = f.ay, p.e[2][i] = f.az;
-      p.e[3][i] = f.bx, p.e[4][i] = f.by, p.e[5][i] = f.bz;
-      const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
-      p.v[0][i] = law::prony_drive(out.pf[1][i], f.along1(tx, ty, tz));
-      p.v[1][i] = law::prony_drive(out.pf[1][i], f.along2(tx, ty, tz));
+      for (int l = 0; l < m; ++l) {
+        const int i = i0 + l;
+        const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
+        const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+        const bool turned = (out.last[i] != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
+        const double x0 = ex[l], y0 = ey[l], z0 = ez[l], s0 = sf[l];
+        double x = x0, y = y0, z = z0;
+        law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
+        const law::ShearFrame f =
+            law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
+        const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
+        ex[l] = kept ? x0 : (live ? f.ax : 0.0);
+        ey[l] = kept ? y0 : (live ? f.ay : 0.0);
+        ez[l] = kept ? z0 : (live ? f.az : 0.0);
+        sf[l] = kept ? s0 : (live ? 1.0 : 0.0);
+        p.s[i] = s0;
+        p.e[0][i] = f.ax, p.e[1][i] = f.ay, p.e[2][i] = f.az;
+        p.e[3][i] = f.bx, p.e[4][i] = f.by, p.e[5][i] = f.bz;
+        const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
+        p.v[0][i] = law::prony_drive(out.pf[1][i], f.along1(tx, ty, tz));
+        p.v[1][i] = law::prony_drive(out.pf[1][i], f.along2(tx, ty, tz));
+      }
+    });
+  // the branches: a whole block in groups of lanes, the lanes of a part block one by one
+  for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+    if constexpr (std::is_same_v<decltype(block), WholeBlock>) {
+      const long at = (h - in.prony) + static_cast<long>(kLanes) * w;  // (no further than the list)
+      const double* const ahead = at < in.prony_size ? in.prony + at : nullptr;
+      for (int g = 0; g < kHistoryBlock; g += 8)
+        if (kGroupsOfEight) {
+          advance_lanes<Group8, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, out);
+        } else {  // (the second half's lines are the first's)
+          advance_lanes<Group4, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, out);
+          advance_lanes<Group4, Kept>(en, es, h + g + 4, nullptr, i0 + g + 4, out);
+        }
+    } else {
+      for (int l = 0; l < block; ++l) advance_lanes<double, Kept>(en, es, h + l, nullptr, i0 + l, out);
     }
-  }
-  // the branches, a group of lanes at a time, then the last lanes one by one
-  const double* const ahead_run = ahead ? ahead + k0 % kLanes : nullptr;
-  int g = 0;
-  if (kGroupsOfEight)
-    for (; g + 8 <= n; g += 8) advance_lanes<Group8, Kept>(en, es, H, ahead_run, g, out);
-  else
-    for (; g + 4 <= n; g += 4) advance_lanes<Group4, Kept>(en, es, H, ahead_run, g, out);
-  for (; g < n; ++g) advance_lanes<double, Kept>(en, es, H, nullptr, g, out);
+  });
   // the shear sums from the frame's components to x, y, z
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
@@ -415,29 +440,34 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
 __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& in, int k0, int n,
                                                        ElasticLaneOutput& out) {
   const int pn = in.prony_n->m, ps = in.prony_s->m;
-  double* const H = in.prony + history_index(k0, in.prony_width);
   ElasticLaneOutput::Prony& p = out.prony;  // (its arrays reused)
-  // (a shear element without branches has no factor: the factor's slot is then scratch)
-  double* const sf = ps > 0 ? H + (pn + law::kFactor) * kLanes : p.s;
   double cut = 0;
+  for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+    const int m = block;
+    // (a shear element without branches has no factor: the factor's slot is then scratch)
+    double* const sf = ps > 0 ? h + (pn + law::kFactor) * kHistoryBlock : p.s + i0;
 #pragma omp simd reduction(max : cut)
-  for (int i = 0; i < n; ++i) {
-    const double m = out.pmode[i], r = out.pratio[i];
-    const double mode = (out.redo[i] == 0) & (out.flag[i] != 0) ? m : 0.0;
-    const double ratio = mode == 1 ? r : 1.0;  // (× 1 where there is no slip: the factor as it is)
-    p.fresh[i] = mode == 3 ? 1.0 : 0.0;       // the normal branches cleared
-    sf[i] = law::slipped_branch(sf[i], mode >= 2, ratio);
-    cut = std::max(cut, p.fresh[i] * p.live[i]);  // (out of Lmin they are zero already)
-  }
-  if (cut != 0)
-    for (int j = 0; j < pn; ++j) {
-      double* const h = H + j * kLanes;
-#pragma omp simd
-      for (int i = 0; i < n; ++i) {
-        const double h0 = h[i];
-        h[i] = p.fresh[i] != 0 ? 0.0 : h0;
-      }
+    for (int l = 0; l < m; ++l) {
+      const int i = i0 + l;
+      const double mode = (out.redo[i] == 0) & (out.flag[i] != 0) ? out.pmode[i] : 0.0;
+      const double ratio = mode == 1 ? out.pratio[i] : 1.0;  // (× 1 where there is no slip: the factor as it is)
+      p.fresh[i] = mode == 3 ? 1.0 : 0.0;                    // the normal branches cleared
+      sf[l] = law::slipped_branch(sf[l], mode >= 2, ratio);
+      cut = std::max(cut, p.fresh[i] * p.live[i]);  // (out of Lmin they are zero already)
     }
+  });
+  if (cut != 0)
+    for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+      const int m = block;
+      for (int j = 0; j < pn; ++j) {
+        double* const c = h + j * kHistoryBlock;
+#pragma omp simd
+        for (int l = 0; l < m; ++l) {
+          const double h0 = c[l];
+          c[l] = p.fresh[i0 + l] != 0 ? 0.0 : h0;
+        }
+      }
+    });
 }
 
 template <LaneBinder B, bool Cohesive>

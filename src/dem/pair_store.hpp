@@ -116,9 +116,10 @@ struct BondArrays {
 };
 
 // The history columns are kept by blocks of kHistoryBlock consecutive pairs, column by column within
-// a block (the vector lanes run each column across a block's pairs): column c of pair k at
-// history_index(k, w) + c·kHistoryBlock, w columns a pair.
-inline constexpr int kHistoryBlock = 64;
+// a block: column c of pair k at history_index(k, w) + c·kHistoryBlock, w columns a pair. A block's
+// column is one cache line, and a group of vector lanes steps a block's columns one after another, so
+// the history is read in the order it lies in memory.
+inline constexpr int kHistoryBlock = 8;
 inline long history_index(long k, int w) { return k / kHistoryBlock * kHistoryBlock * w + k % kHistoryBlock; }
 inline std::size_t history_size(std::size_t pairs, int w) {  // (whole blocks)
   return (pairs + kHistoryBlock - 1) / kHistoryBlock * kHistoryBlock * static_cast<std::size_t>(w);
