@@ -60,9 +60,9 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   const law::DampingGains gains{in.beta_kn, in.beta_ks};
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
-  double trouble = 0;
+  double trouble = 0, cut = 0;
 
-#pragma omp simd reduction(max : trouble)
+#pragma omp simd reduction(max : trouble, cut)
   for (int i = 0; i < n; ++i) {
     const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
     const double dist = out.dist[i], vn = out.vn[i];
@@ -128,6 +128,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
 
     // the binder in Type I and II (none: a fresh history, zero), then no tension
     double ft = fn, sx1 = fx, sy1 = fy, sz1 = fz;  // total normal and shear force
+    double cleared = 0;                             // (Prony: the binder cleared)
     if constexpr (binder) {
       if constexpr (!prony) {
         law::binder_advance<exact>(bn, vn, gn, gu);
@@ -137,7 +138,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       }
       ft = fn + gn;
       const bool clear = (none != 0 ? 1.0 : (law::tension_cut(ft, no_tension) ? 1.0 : 0.0)) != 0;
-      if constexpr (prony) out.pmode[i] = clear ? 3.0 : 0.0;
+      if constexpr (prony) cleared = clear ? 1.0 : 0.0;
       fn = clear ? 0.0 : fn;
       fx = clear ? 0.0 : fx;
       fy = clear ? 0.0 : fy;
@@ -169,8 +170,11 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       gy = slip.slid(gy);
       gz = slip.slid(gz);
       if constexpr (prony) {
-        out.pmode[i] = out.pmode[i] != 0 ? 3.0 : (drop ? 2.0 : (scale ? 1.0 : 0.0));
-        out.pratio[i] = slip.ratio;
+        const double mode = cleared != 0 ? 3.0 : (drop ? 2.0 : (scale ? 1.0 : 0.0));
+        const double done = (inr != 0) & !kept ? mode : 0.0;  // (out of range, or to be redone: nothing)
+        out.pmode[i] = done;
+        out.pratio[i] = done == 1 ? slip.ratio : 1.0;  // (× 1 where there is no slip: the factor as it is)
+        cut = std::max(cut, (done == 3 ? 1.0 : 0.0) * out.prony.live[i]);  // (out of Lmin they are zero already)
       }
       sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
@@ -224,6 +228,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     trouble = std::max(trouble, inr * (overlap + (std::isfinite(check) ? 0.0 : 1.0)));
   }
   out.trouble = trouble;
+  out.cut = cut;
 }
 
 // A group of consecutive lanes taken as one number in the vector units: eight where the processor
@@ -440,23 +445,14 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
 __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& in, int k0, int n,
                                                        ElasticLaneOutput& out) {
   const int pn = in.prony_n->m, ps = in.prony_s->m;
-  ElasticLaneOutput::Prony& p = out.prony;  // (its arrays reused)
-  double cut = 0;
-  for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
-    const int m = block;
-    // (a shear element without branches has no factor: the factor's slot is then scratch)
-    double* const sf = ps > 0 ? h + (pn + law::kFactor) * kHistoryBlock : p.s + i0;
-#pragma omp simd reduction(max : cut)
-    for (int l = 0; l < m; ++l) {
-      const int i = i0 + l;
-      const double mode = (out.redo[i] == 0) & (out.flag[i] != 0) ? out.pmode[i] : 0.0;
-      const double ratio = mode == 1 ? out.pratio[i] : 1.0;  // (× 1 where there is no slip: the factor as it is)
-      p.fresh[i] = mode == 3 ? 1.0 : 0.0;                    // the normal branches cleared
-      sf[l] = law::slipped_branch(sf[l], mode >= 2, ratio);
-      cut = std::max(cut, p.fresh[i] * p.live[i]);  // (out of Lmin they are zero already)
-    }
-  });
-  if (cut != 0)
+  if (ps > 0)
+    for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+      const int m = block;
+      double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
+#pragma omp simd
+      for (int l = 0; l < m; ++l) sf[l] = law::slipped_branch(sf[l], out.pmode[i0 + l] >= 2, out.pratio[i0 + l]);
+    });
+  if (out.cut != 0)
     for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
       const int m = block;
       for (int j = 0; j < pn; ++j) {
@@ -464,7 +460,7 @@ __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& i
 #pragma omp simd
         for (int l = 0; l < m; ++l) {
           const double h0 = c[l];
-          c[l] = p.fresh[i0 + l] != 0 ? 0.0 : h0;
+          c[l] = out.pmode[i0 + l] == 3 ? 0.0 : h0;
         }
       }
     });

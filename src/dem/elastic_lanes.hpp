@@ -62,8 +62,9 @@ struct ElasticLaneOutput {
   // normal of the stress arm (Ra + Rb) n:
   alignas(64) double n[3][kLanes], dist[kLanes], vn[kLanes], vt[3][kLanes];
   // LaneBinder::Prony, between the branches' passes and the law's: the binder forces (fn, fs) of
-  // the advanced branches, and what the law did to them (0 nothing, 1 slip scaled by pratio, 2 slip
-  // dropped the shear, 3 cleared)
+  // the advanced branches, and what the law did to them (pmode: 0 nothing, or out of range, or to be
+  // redone; 1 slip, the shear scaled by pratio (1 where pmode is not 1); 2 slip dropped the shear; 3
+  // cleared)
   alignas(64) double pg[4][kLanes], pmode[kLanes], pratio[kLanes];
   struct Prony {  // the branches' pass: which lanes advance them, each lane's shear frame, the sums
     alignas(64) double act[kLanes], live[kLanes], fresh[kLanes];
@@ -73,6 +74,7 @@ struct ElasticLaneOutput {
   } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
+  double cut = 0;       // out (Prony): 1 if some lane's normal branches are cut (pmode 3 within Lmin)
 };
 
 // The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, dv, u, ra, rb,
