@@ -60,9 +60,9 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
   const law::DampingGains gains{in.beta_kn, in.beta_ks};
   const double damp = in.damp ? 1.0 : 0.0;
   const double no_tension = in.tension ? 0.0 : 1.0;
-  double trouble = 0, cut = 0;
+  double trouble = 0;
 
-#pragma omp simd reduction(max : trouble, cut)
+#pragma omp simd reduction(max : trouble)
   for (int i = 0; i < n; ++i) {
     const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
     const double dist = out.dist[i], vn = out.vn[i];
@@ -174,7 +174,6 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
         const double done = (inr != 0) & !kept ? mode : 0.0;  // (out of range, or to be redone: nothing)
         out.pmode[i] = done;
         out.pratio[i] = done == 1 ? slip.ratio : 1.0;  // (× 1 where there is no slip: the factor as it is)
-        cut = std::max(cut, (done == 3 ? 1.0 : 0.0) * out.prony.live[i]);  // (out of Lmin they are zero already)
       }
       sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
@@ -228,7 +227,6 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
     trouble = std::max(trouble, inr * (overlap + (std::isfinite(check) ? 0.0 : 1.0)));
   }
   out.trouble = trouble;
-  out.cut = cut;
 }
 
 // A group of consecutive lanes taken as one number in the vector units: eight where the processor
@@ -452,7 +450,11 @@ __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& i
 #pragma omp simd
       for (int l = 0; l < m; ++l) sf[l] = law::slipped_branch(sf[l], out.pmode[i0 + l] >= 2, out.pratio[i0 + l]);
     });
-  if (out.cut != 0)
+  double cut = 0;
+#pragma omp simd reduction(max : cut)
+  for (int i = 0; i < n; ++i)  // (out of Lmin they are zero already)
+    cut = std::max(cut, (out.pmode[i] == 3 ? 1.0 : 0.0) * out.prony.live[i]);
+  if (cut != 0)
     for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
       const int m = block;
       for (int j = 0; j < pn; ++j) {

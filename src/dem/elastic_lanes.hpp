@@ -74,7 +74,6 @@ struct ElasticLaneOutput {
   } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
-  double cut = 0;       // out (Prony): 1 if some lane's normal branches are cut (pmode 3 within Lmin)
 };
 
 // The particles' data of pairs a[i], b[i] (i < n ≤ kLanes, a[i] < b[i]) into out.d, dv, u, ra, rb,
