@@ -32,8 +32,8 @@ struct ElasticLaneInput {
   bool damp;
   bool tension;                                  // PairConstants::binder_tension
   law::BinderStep normal, shear;
-  // LaneBinder::Prony: the history columns (prony_width per pair, by blocks of kLanes pairs:
-  // history_index; a run lies within one block) and the steps
+  // LaneBinder::Prony: the history columns (prony_width per pair, by blocks of kHistoryBlock pairs:
+  // history_index; a run is whole blocks, or part of one) and the steps
   double* prony;
   long prony_size;  // (doubles)
   int prony_width;
