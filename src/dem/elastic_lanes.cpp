@@ -32,8 +32,10 @@ static_assert(kLanes % kHistoryBlock == 0 && kHistoryBlock % 8 == 0,
 namespace {
 
 // The law's second pass over a run; Kept: some lane of it is to be redone (its history is then
-// left as it was, for the redo), known from the first pass.
-template <LaneBinder B, bool Cohesive, bool Kept>
+// left as it was, for the redo), known from the first pass. Stored: the binder forces go to the
+// store (always for a Burgers element, whose history they are; on recording cycles for a Prony one,
+// whose forces its branches give anew each step and only the outputs read).
+template <LaneBinder B, bool Cohesive, bool Kept, bool Stored = true>
 __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, double limit, int k0, int n,
                                                     ElasticLaneOutput& out) {
   constexpr bool binder = B != LaneBinder::None;
@@ -178,11 +180,13 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       sx1 = drop ? 0.0 : (scale ? fx + gx : sx1);
       sy1 = drop ? 0.0 : (scale ? fy + gy : sy1);
       sz1 = drop ? 0.0 : (scale ? fz + gz : sz1);
-      BF[i] = kept ? bf0 : gn;
+      if constexpr (Stored) BF[i] = kept ? bf0 : gn;
       if constexpr (!prony) BU[i] = kept ? bu0 : gu;
-      BX[i] = kept ? gx0 : gx;
-      BY[i] = kept ? gy0 : gy;
-      BZ[i] = kept ? gz0 : gz;
+      if constexpr (Stored) {
+        BX[i] = kept ? gx0 : gx;
+        BY[i] = kept ? gy0 : gy;
+        BZ[i] = kept ? gz0 : gz;
+      }
       if constexpr (!prony) {
         KX[i] = kept ? hx0 : hx;
         KY[i] = kept ? hy0 : hy;
@@ -515,6 +519,15 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     else
       prony_branches<false>(in, k0, n, out);
   }
+  if constexpr (B == LaneBinder::Prony)
+    if (!in.record) {  // (the binder forces left out of the store)
+      if (any_redo != 0)
+        law_pass<B, Cohesive, true, false>(in, limit, k0, n, out);
+      else
+        law_pass<B, Cohesive, false, false>(in, limit, k0, n, out);
+      prony_after(in, k0, n, out);
+      return;
+    }
   if (any_redo != 0)
     law_pass<B, Cohesive, true>(in, limit, k0, n, out);
   else

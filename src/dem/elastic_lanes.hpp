@@ -31,6 +31,7 @@ struct ElasticLaneInput {
   double beta_kn, beta_ks;                       // −β·kn, −β·ks (0 without stiffness damping)
   bool damp;
   bool tension;                                  // PairConstants::binder_tension
+  bool record;  // a recording cycle: the Prony binder forces are kept in bfn, bsx, bsy, bsz (the outputs')
   law::BinderStep normal, shear;
   // LaneBinder::Prony: the history columns (prony_width per pair, by blocks of kHistoryBlock pairs:
   // history_index; a run is whole blocks, or part of one) and the steps

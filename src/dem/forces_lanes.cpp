@@ -95,6 +95,7 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
                       : prony ? prony_binder_lanes
                       : exact ? exact_binder_lanes
                               : asbal1995_binder_lanes;
+  in.record = record;
   const bool keep_damping = in.damp && record;
 
   const LaneParticles particles{p.pos.data()->data(), p.vel.data()->data(), p.spin.data()->data(), p.radius.data(),
