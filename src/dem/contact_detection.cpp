@@ -112,7 +112,7 @@ void find_contact_pairs(const Particles& p, const LminTable& lmin, const CellGeo
             const double rsum = ra + p.radius[b];
             const double reach = rsum + lmin[sa][p.surf_type[b] - 1] + kGapTolerance * rsum + skin;
             found[nfound] = b;  // kept if above a and within reach (no branch on it)
-            nfound += (b > a) & (d.squaredNorm() <= reach * reach) ? 1 : 0;
+            nfound += ((b > a) & (d.squaredNorm() <= reach * reach)) ? 1 : 0;
           }
         });
         std::sort(found.begin(), found.begin() + static_cast<long>(nfound));

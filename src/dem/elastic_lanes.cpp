@@ -173,7 +173,7 @@ __attribute__((always_inline)) inline void law_pass(const ElasticLaneInput& in, 
       gz = slip.slid(gz);
       if constexpr (prony) {
         const double mode = cleared != 0 ? 3.0 : (drop ? 2.0 : (scale ? 1.0 : 0.0));
-        const double done = (inr != 0) & !kept ? mode : 0.0;  // (out of range, or to be redone: nothing)
+        const double done = ((inr != 0) & !kept) ? mode : 0.0;  // (out of range, or to be redone: nothing)
         out.pmode[i] = done;
         out.pratio[i] = done == 1 ? slip.ratio : 1.0;  // (× 1 where there is no slip: the factor as it is)
       }
@@ -370,8 +370,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     const double dist = out.dist[i], ra = out.ra[i], rb = out.rb[i], last = out.last[i];
     const bool act = (!Kept || out.redo[i] == 0) & within_contact_range(dist, ra, rb, lmin);
     p.act[i] = act ? 1.0 : 0.0;
-    p.live[i] = act & !(dist - (ra + rb) > lmin) ? 1.0 : 0.0;
-    p.fresh[i] = act & (last == 0) ? 1.0 : 0.0;
+    p.live[i] = (act & !(dist - (ra + rb) > lmin)) ? 1.0 : 0.0;
+    p.fresh[i] = (act & (last == 0)) ? 1.0 : 0.0;
     fresh = std::max(fresh, p.fresh[i]);
     p.inv1[i] = law::Turn(in.nx[k0 + i], in.ny[k0 + i], in.nz[k0 + i], out.n[0][i], out.n[1][i], out.n[2][i]).inv1;
     p.vn[i] = law::prony_drive(out.pf[0][i], out.vn[i]);
