@@ -519,6 +519,8 @@ __attribute__((always_inline)) inline void lanes(const ElasticLaneInput& in, dou
     else
       prony_branches<false>(in, k0, n, out);
   }
+  // (written out: through a lambda GCC keeps the law out of the clones that are not flattened, and
+  // the elastic mode ran at 0.6 of its speed)
   if constexpr (B == LaneBinder::Prony)
     if (!in.record) {  // (the binder forces left out of the store)
       if (any_redo != 0)
