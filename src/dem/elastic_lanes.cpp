@@ -270,6 +270,17 @@ struct LaneOps<double> {  // one lane
   static double choose(Mask m, double a, double b) { return m ? a : b; }
 };
 
+// The aggregate history of the pairs from k (a block) into cache.
+__attribute__((always_inline)) inline void fetch_aggregate(const ElasticLaneInput& in, long k) {
+  __builtin_prefetch(in.fn + k, 1);
+  __builtin_prefetch(in.fsx + k, 1);
+  __builtin_prefetch(in.fsy + k, 1);
+  __builtin_prefetch(in.fsz + k, 1);
+  __builtin_prefetch(in.nx + k, 1);
+  __builtin_prefetch(in.ny + k, 1);
+  __builtin_prefetch(in.nz + k, 1);
+}
+
 // The lanes of a run by blocks of the store's history columns (pair_store.hpp): f(i, m, h) for lanes
 // i … i + m − 1 of one block, h their column 0 (column c of lane i + l at h[c·kHistoryBlock + l]); m
 // is a constant (std::integral_constant) for a whole block, the common case.
@@ -416,6 +427,8 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
     if constexpr (std::is_same_v<decltype(block), WholeBlock>) {
       const long at = (h - in.prony) + static_cast<long>(kLanes) * w;  // (no further than the list)
       const double* const ahead = at < in.prony_size ? in.prony + at : nullptr;
+      if (ahead)  // (the law's pass of the next run reads these: from memory, behind the branches' stream)
+        fetch_aggregate(in, k0 + i0 + kLanes);
       for (int g = 0; g < kHistoryBlock; g += 8)
         if (kGroupsOfEight) {
           advance_lanes<Group8, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, out);

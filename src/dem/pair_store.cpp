@@ -64,11 +64,22 @@ void shape(PairStore& s, int np) {
   for (std::size_t k = s.b.size(); k-- > 0;) s.bfirst[s.b[k]] = s.a[k];
 }
 
+// v sized n, its contents scratch: storage with room for an eighth more, rather than a reallocation
+// (fresh pages, and a copy of the old contents) each time a list grows a little.
+template <class V>
+void fit(V& v, std::size_t n) {
+  if (v.capacity() < n) {
+    v = {};
+    v.reserve(n + n / 8);
+  }
+  v.resize(n);
+}
+
 // v[i] ← v[from[i]] (zero where from[i] < 0), through `spare`, which is left with v's old storage.
 template <class V>
 void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {
   if (v.empty()) return;
-  spare.resize(n);
+  fit(spare, n);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) spare[i] = from[i] >= 0 ? v[from[i]] : typename V::value_type{};
   v.swap(spare);
@@ -79,7 +90,7 @@ void remap(V& v, V& spare, const LargeVector<int>& from, long n, int threads) {
 void remap_columns(LargeVector<double>& v, LargeVector<double>& spare, const LargeVector<int>& from, long n, int w,
                    int threads) {
   if (v.empty() || w == 0) return;
-  spare.resize(history_size(n, w));
+  fit(spare, history_size(n, w));
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     double* y = spare.data() + history_index(i, w);

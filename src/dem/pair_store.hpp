@@ -152,10 +152,10 @@ struct PairStore {
   LargeVector<int> from;
   LargeVector<double> spare, spare_history;
   LargeVector<std::uint8_t> spare_flag;
-  void release_scratch() {
+  void release_scratch() {  // (the history's spare, the largest, is kept: it is part of the rebuild's
+                            // peak anyway, and made anew it costs fresh pages at every rebuild)
     from = {};
     spare = {};
-    spare_history = {};
     spare_flag = {};
   }
 
