@@ -471,18 +471,10 @@ __attribute__((always_inline)) inline void prony_after(const ElasticLaneInput& i
 #pragma omp simd reduction(max : cut)
   for (int i = 0; i < n; ++i)  // (out of Lmin they are zero already)
     cut = std::max(cut, (out.pmode[i] == 3 ? 1.0 : 0.0) * out.prony.live[i]);
-  if (cut != 0)
-    for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
-      const int m = block;
-      for (int j = 0; j < pn; ++j) {
-        double* const c = h + j * kHistoryBlock;
-#pragma omp simd
-        for (int l = 0; l < m; ++l) {
-          const double h0 = c[l];
-          c[l] = out.pmode[i0 + l] == 3 ? 0.0 : h0;
-        }
-      }
-    });
+  if (cut != 0)  // (a few lanes of a run)
+    for (int i = 0; i < n; ++i)
+      if ((out.pmode[i] == 3) & (out.prony.live[i] != 0))
+        law::clear_branches(in.prony + history_index(k0 + i, in.prony_width), pn, kHistoryBlock);
 }
 
 template <LaneBinder B, bool Cohesive>
