@@ -146,7 +146,7 @@ void Engine::Impl::lane_pair_loop(int lo, int hi, double dt, double beta, PairRo
   }
   const std::int8_t* size = p.size_type.data();
   for (int k0 = k_lo, n = 0; k0 < k_hi; k0 += n) {
-    n = std::min(kLanes - k0 % kLanes, k_hi - k0);  // (a run is whole blocks of the history columns, or part of one)
+    n = std::min(kLanes - k0 % kLanes, k_hi - k0);  // (whole blocks of the history, or part of one)
     const bool all_own = sums.own(k0, k0 + n);
     gather_lanes(particles, pa + k0, pb + k0, flag + k0, n, std::min(kLanes, k_hi - k0 - n), out);
     if (factors)
