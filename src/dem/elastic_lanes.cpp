@@ -270,6 +270,12 @@ struct LaneOps<double> {  // one lane
   static double choose(Mask m, double a, double b) { return m ? a : b; }
 };
 
+// A line of the next run's history columns into the second-level cache (prefetcht1). Into the first
+// (prefetcht0), a run's 320 lines a cycle waited on the first level's few outstanding misses: on a
+// Zen 4 core the branches ran at half the memory's speed, and the Prony mode cost 2.54 elastic cycles
+// at 10⁴ against 2.24 this way (docs/performance.md).
+__attribute__((always_inline)) inline void fetch_column(const double* line) { __builtin_prefetch(line, 1, 2); }
+
 // The aggregate history of the pairs from k (a block) into cache.
 __attribute__((always_inline)) inline void fetch_aggregate(const ElasticLaneInput& in, long k) {
   __builtin_prefetch(in.fn + k, 1);
@@ -303,7 +309,7 @@ __attribute__((always_inline)) inline void for_blocks(const ElasticLaneInput& in
 // law::prony_component) or not (the normal branches), as prony_branches() describes: zero where not
 // on, as they were where kept (Kept). Returns their sum, law::prony_total of the four partial sums
 // (branch j in sum j mod 4, law::prony_partial), which stay in registers. The same columns of the
-// next run's block (ahead, or nullptr) are fetched into cache meanwhile.
+// next run's block (ahead, or nullptr) are fetched meanwhile (fetch_column).
 template <class T, bool Kept, bool Scaled>
 __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e, int m, double* h, const T& v,
                                                         const T& s, const typename LaneOps<T>::Mask& on,
@@ -311,7 +317,7 @@ __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e,
   using O = LaneOps<T>;
   const auto branch = [&](int j) {
     double* const c = h + j * kHistoryBlock;
-    if (ahead) __builtin_prefetch(ahead + j * kHistoryBlock, 1);
+    if (ahead) fetch_column(ahead + j * kHistoryBlock);
     const T h0 = O::load(c);
     T f;
     if constexpr (Scaled)
@@ -353,7 +359,7 @@ __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& e
   O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, h, O::load(p.vn + i), T{}, on, kept, next(0)));
   if (ps == 0) return;
   if (const double* f = next(pn))  // (the frame and the factor)
-    for (int c = 0; c <= law::kFactor; ++c) __builtin_prefetch(f + c * kHistoryBlock, 1);
+    for (int c = 0; c <= law::kFactor; ++c) fetch_column(f + c * kHistoryBlock);
   const int c1 = pn + law::kFactor + 1, c2 = c1 + ps;  // the columns of the components along e1, e2
   const T s = O::load(p.s + i);
   O::store(out.pg[1] + i, advance_columns<T, Kept, true>(es, ps, h + c1 * kHistoryBlock, O::load(p.v[0] + i), s,
