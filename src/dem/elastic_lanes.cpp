@@ -271,9 +271,8 @@ struct LaneOps<double> {  // one lane
 };
 
 // A line of the next run's history columns into the second-level cache (prefetcht1). Fetched into the
-// first (prefetcht0), the 320 lines of a run waited on the first level's few outstanding misses: on a
-// Zen 4 core the branches ran at half the memory's speed, and the Prony mode cost 2.54 elastic cycles
-// at 10⁴ against 2.24 this way (docs/performance.md).
+// first (prefetcht0), the Prony mode cost 2.54 elastic cycles at 10⁴ on a Zen 4 core against 2.24 this
+// way (docs/performance.md).
 __attribute__((always_inline)) inline void fetch_column(const double* line) {
   __builtin_prefetch(line, 1, 2);
 }
