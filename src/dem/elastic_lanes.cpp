@@ -343,14 +343,22 @@ __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e,
   return law::prony_total(s0, s1, s2, s3);
 }
 
-// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4), h its column 0: the
-// normal branches, then the shear components along e1 and e2, their sums to out.pg[0 … 2] (the shear
-// ones as components in the frame). ahead: the same lanes' column 0 in the next run's block (each of
-// its lines fetched as this group's are stepped), or nullptr.
+// One block's shear frames, lane l of the block at [l]: e1 and e2 (law::ShearFrame), the drives
+// along them, the factor as stored. Kept for the block only, on the stack: the lanes' arrays and
+// the history's lines already fill the first-level cache.
+struct BlockFrame {
+  alignas(64) double e[6][kHistoryBlock], v[2][kHistoryBlock], s[kHistoryBlock];
+};
+
+// Lane i of a run (T double) or the group of lanes from i (T Group8, Group4), l its place in its
+// block (f its frames), h its column 0: the normal branches, then the shear components along e1 and
+// e2, their sums to out.pg[0 … 2] (the shear ones as components in the frame). ahead: the same
+// lanes' column 0 in the next run's block (each of its lines fetched as this group's are stepped),
+// or nullptr.
 template <class T, bool Kept>
 __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& en, const law::PronyStep& es,
-                                                         double* h, const double* ahead, int i,
-                                                         ElasticLaneOutput& out) {
+                                                         double* h, const double* ahead, int i, int l,
+                                                         const BlockFrame& f, ElasticLaneOutput& out) {
   using O = LaneOps<T>;
   const ElasticLaneOutput::Prony& p = out.prony;
   const int pn = en.m, ps = es.m;
@@ -359,14 +367,49 @@ __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& e
   const auto next = [&](int c) { return ahead ? ahead + c * kHistoryBlock : nullptr; };
   O::store(out.pg[0] + i, advance_columns<T, Kept, false>(en, pn, h, O::load(p.vn + i), T{}, on, kept, next(0)));
   if (ps == 0) return;
-  if (const double* f = next(pn))  // (the frame and the factor)
-    for (int c = 0; c <= law::kFactor; ++c) fetch_column(f + c * kHistoryBlock);
+  if (const double* e = next(pn))  // (the frame and the factor)
+    for (int c = 0; c <= law::kFactor; ++c) fetch_column(e + c * kHistoryBlock);
   const int c1 = pn + law::kFactor + 1, c2 = c1 + ps;  // the columns of the components along e1, e2
-  const T s = O::load(p.s + i);
-  O::store(out.pg[1] + i, advance_columns<T, Kept, true>(es, ps, h + c1 * kHistoryBlock, O::load(p.v[0] + i), s,
+  const T s = O::load(f.s + l);
+  O::store(out.pg[1] + i, advance_columns<T, Kept, true>(es, ps, h + c1 * kHistoryBlock, O::load(f.v[0] + l), s,
                                                          on, kept, next(c1)));
-  O::store(out.pg[2] + i, advance_columns<T, Kept, true>(es, ps, h + c2 * kHistoryBlock, O::load(p.v[1] + i), s,
+  O::store(out.pg[2] + i, advance_columns<T, Kept, true>(es, ps, h + c2 * kHistoryBlock, O::load(f.v[1] + l), s,
                                                          on, kept, next(c2)));
+}
+
+// The shear frames of lanes l < m of the block from lane i0 (h its column 0, ps > 0) into f, turned
+// with the normal and settled on it, and stored: a lane that is not turned keeps its frame as it is;
+// out of range, or out of Lmin, zero. The tangential velocity in it; the factor.
+template <bool Kept>
+__attribute__((always_inline)) inline void block_frames(const ElasticLaneInput& in, int k0, int i0, int m, int pn,
+                                                        double* h, const ElasticLaneOutput& out, BlockFrame& f) {
+  const ElasticLaneOutput::Prony& p = out.prony;
+  double* const ex = h + pn * kHistoryBlock;
+  double* const ey = ex + kHistoryBlock;
+  double* const ez = ey + kHistoryBlock;
+  double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
+#pragma omp simd
+  for (int l = 0; l < m; ++l) {
+    const int i = i0 + l;
+    const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
+    const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
+    const bool turned = (out.last[i] != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
+    const double x0 = ex[l], y0 = ey[l], z0 = ez[l], s0 = sf[l];
+    double x = x0, y = y0, z = z0;
+    law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
+    const law::ShearFrame e = law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
+    const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
+    ex[l] = kept ? x0 : (live ? e.ax : 0.0);
+    ey[l] = kept ? y0 : (live ? e.ay : 0.0);
+    ez[l] = kept ? z0 : (live ? e.az : 0.0);
+    sf[l] = kept ? s0 : (live ? 1.0 : 0.0);
+    f.s[l] = s0;
+    f.e[0][l] = e.ax, f.e[1][l] = e.ay, f.e[2][l] = e.az;
+    f.e[3][l] = e.bx, f.e[4][l] = e.by, f.e[5][l] = e.bz;
+    const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
+    f.v[0][l] = law::prony_drive(out.pf[1][i], e.along1(tx, ty, tz));
+    f.v[1][l] = law::prony_drive(out.pf[1][i], e.along2(tx, ty, tz));
+  }
 }
 
 // The Prony branches of a run, a block of lanes at a time, as asbal_forces steps them: a new
@@ -397,40 +440,11 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
   if (fresh != 0)  // (a few lanes a run at most: new contacts)
     for (int i = 0; i < n; ++i)
       if (p.fresh[i] != 0) law::clear_branches(in.prony + history_index(k0 + i, w), w, kHistoryBlock);
-  // (a lane that is not turned keeps its branches as they are; out of range, or out of Lmin: zero)
-  if (ps > 0)  // the frame: turned with the normal, settled on it; the tangential velocity in it; the factor
-    for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
-      const int m = block;
-      double* const ex = h + pn * kHistoryBlock;
-      double* const ey = ex + kHistoryBlock;
-      double* const ez = ey + kHistoryBlock;
-      double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
-#pragma omp simd
-      for (int l = 0; l < m; ++l) {
-        const int i = i0 + l;
-        const double ox = in.nx[k0 + i], oy = in.ny[k0 + i], oz = in.nz[k0 + i];
-        const double nx = out.n[0][i], ny = out.n[1][i], nz = out.n[2][i];
-        const bool turned = (out.last[i] != 0) & law::normal_moved(ox, oy, oz, nx, ny, nz);
-        const double x0 = ex[l], y0 = ey[l], z0 = ez[l], s0 = sf[l];
-        double x = x0, y = y0, z = z0;
-        law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
-        const law::ShearFrame f =
-            law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
-        const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
-        ex[l] = kept ? x0 : (live ? f.ax : 0.0);
-        ey[l] = kept ? y0 : (live ? f.ay : 0.0);
-        ez[l] = kept ? z0 : (live ? f.az : 0.0);
-        sf[l] = kept ? s0 : (live ? 1.0 : 0.0);
-        p.s[i] = s0;
-        p.e[0][i] = f.ax, p.e[1][i] = f.ay, p.e[2][i] = f.az;
-        p.e[3][i] = f.bx, p.e[4][i] = f.by, p.e[5][i] = f.bz;
-        const double tx = out.vt[0][i], ty = out.vt[1][i], tz = out.vt[2][i];
-        p.v[0][i] = law::prony_drive(out.pf[1][i], f.along1(tx, ty, tz));
-        p.v[1][i] = law::prony_drive(out.pf[1][i], f.along2(tx, ty, tz));
-      }
-    });
-  // the branches: a whole block in groups of lanes, the lanes of a part block one by one
+  // a block at a time: the frames, the branches (a whole block in groups of lanes, the lanes of a
+  // part block one by one), the shear sums from the frame's components to x, y, z
   for_blocks(in, k0, n, [&](int i0, auto block, double* h) {
+    BlockFrame f;
+    if (ps > 0) block_frames<Kept>(in, k0, i0, block, pn, h, out, f);
     if constexpr (std::is_same_v<decltype(block), WholeBlock>) {
       const long at = (h - in.prony) + static_cast<long>(kLanes) * w;  // (no further than the list)
       const double* const ahead = at < in.prony_size ? in.prony + at : nullptr;
@@ -438,28 +452,29 @@ __attribute__((always_inline)) inline void prony_branches(const ElasticLaneInput
         fetch_aggregate(in, k0 + i0 + kLanes);
       for (int g = 0; g < kHistoryBlock; g += 8)
         if (kGroupsOfEight) {
-          advance_lanes<Group8, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, out);
+          advance_lanes<Group8, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, g, f, out);
         } else {  // (the second half's lines are the first's)
-          advance_lanes<Group4, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, out);
-          advance_lanes<Group4, Kept>(en, es, h + g + 4, nullptr, i0 + g + 4, out);
+          advance_lanes<Group4, Kept>(en, es, h + g, ahead ? ahead + g : nullptr, i0 + g, g, f, out);
+          advance_lanes<Group4, Kept>(en, es, h + g + 4, nullptr, i0 + g + 4, g + 4, f, out);
         }
     } else {
-      for (int l = 0; l < block; ++l) advance_lanes<double, Kept>(en, es, h + l, nullptr, i0 + l, out);
+      for (int l = 0; l < block; ++l) advance_lanes<double, Kept>(en, es, h + l, nullptr, i0 + l, l, f, out);
+    }
+    const int m = block;
+#pragma omp simd
+    for (int l = 0; l < m; ++l) {
+      const int i = i0 + l;
+      if (ps > 0) {
+        const double a = out.pg[1][i], b = out.pg[2][i];
+        const law::ShearFrame e{f.e[0][l], f.e[1][l], f.e[2][l], f.e[3][l], f.e[4][l], f.e[5][l]};
+        out.pg[1][i] = e.x(a, b);
+        out.pg[2][i] = e.y(a, b);
+        out.pg[3][i] = e.z(a, b);
+      } else {
+        out.pg[1][i] = 0, out.pg[2][i] = 0, out.pg[3][i] = 0;
+      }
     }
   });
-  // the shear sums from the frame's components to x, y, z
-#pragma omp simd
-  for (int i = 0; i < n; ++i) {
-    if (ps > 0) {
-      const double a = out.pg[1][i], b = out.pg[2][i];
-      const law::ShearFrame f{p.e[0][i], p.e[1][i], p.e[2][i], p.e[3][i], p.e[4][i], p.e[5][i]};
-      out.pg[1][i] = f.x(a, b);
-      out.pg[2][i] = f.y(a, b);
-      out.pg[3][i] = f.z(a, b);
-    } else {
-      out.pg[1][i] = 0, out.pg[2][i] = 0, out.pg[3][i] = 0;
-    }
-  }
 }
 
 // What the law's pass did to the binder forces (out.pmode), done to the branches: a slip or a

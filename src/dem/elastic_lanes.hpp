@@ -67,11 +67,10 @@ struct ElasticLaneOutput {
   // redone; 1 slip, the shear scaled by pratio (1 where pmode is not 1); 2 slip dropped the shear; 3
   // cleared)
   alignas(64) double pg[4][kLanes], pmode[kLanes], pratio[kLanes];
-  struct Prony {  // the branches' pass: which lanes advance them, each lane's shear frame, the sums
+  struct Prony {  // the branches' pass: which lanes advance them, and how
     alignas(64) double act[kLanes], live[kLanes], fresh[kLanes];
-    alignas(64) double e[6][kLanes], v[2][kLanes];  // e1, e2 (law::ShearFrame); the drives along them
-    alignas(64) double vn[kLanes];                  // the normal branches' drive (law::prony_drive)
-    alignas(64) double s[kLanes], inv1[kLanes];     // the shear factor as stored; the turn's 1/(1 + o·n)
+    alignas(64) double vn[kLanes];    // the normal branches' drive (law::prony_drive)
+    alignas(64) double inv1[kLanes];  // the turn's 1/(1 + o·n)
   } prony;
   double any_redo = 0;  // out: 1 if some lane is to be redone
   double trouble = 0;   // out: 1 if some lane has an overlap beyond the limit or a force not finite
