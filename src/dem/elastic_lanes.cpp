@@ -344,8 +344,9 @@ __attribute__((always_inline)) inline T advance_columns(const law::PronyStep& e,
 }
 
 // One block's shear frames, lane l of the block at [l]: e1 and e2 (law::ShearFrame), the drives
-// along them, the factor as stored. Kept for the block only, on the stack: the lanes' arrays and
-// the history's lines already fill the first-level cache.
+// along them, the factor as stored. Made for each block just before its branches and kept on the
+// stack: through 64-lane arrays, in a pass of their own over the run, the Prony mode cost 2.46
+// elastic cycles at 10⁴ on a Zen 4 core against 2.05 this way (docs/performance.md).
 struct BlockFrame {
   alignas(64) double e[6][kHistoryBlock], v[2][kHistoryBlock], s[kHistoryBlock];
 };
