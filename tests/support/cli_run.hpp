@@ -1,5 +1,6 @@
-// Running the asbal program from a test as a user would: a scratch directory of this process and test,
-// and the program's exit status, standard output and standard error.
+// Running the asbal program from a test as a user would: a scratch directory of this process and test
+// (removed at the end if the tests passed), and the program's exit status, standard output and
+// standard error.
 #pragma once
 
 #include <sys/wait.h>
@@ -10,17 +11,42 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 namespace asbal::testing {
+
+// The scratch directories this process made, removed when its tests end if every one passed (kept
+// after a failure, to be looked at).
+class ScratchDirs : public ::testing::EmptyTestEventListener {
+ public:
+  static ScratchDirs& get() {
+    static ScratchDirs* const dirs = [] {
+      auto* d = new ScratchDirs;
+      ::testing::UnitTest::GetInstance()->listeners().Append(d);  // (GoogleTest owns it from here)
+      return d;
+    }();
+    return *dirs;
+  }
+  void add(const std::filesystem::path& d) { made_.push_back(d); }
+  void OnTestProgramEnd(const ::testing::UnitTest& u) override {
+    if (!u.Passed()) return;
+    std::error_code e;  // (what cannot be removed stays)
+    for (const auto& d : made_) std::filesystem::remove_all(d, e);
+  }
+
+ private:
+  std::vector<std::filesystem::path> made_;
+};
 
 // <tmp>/asbal_<tag>_<pid>_<test>: per process and test, since ctest runs tests in parallel.
 inline std::filesystem::path scratch(const std::string& tag) {
   const auto d = std::filesystem::path(::testing::TempDir()) /
                  ("asbal_" + tag + "_" + std::to_string(::getpid()) + "_" +
                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::create_directories(d);
+  if (std::filesystem::create_directories(d)) ScratchDirs::get().add(d);
   return d;
 }
 
