@@ -379,16 +379,15 @@ __attribute__((always_inline)) inline void advance_lanes(const law::PronyStep& e
 }
 
 // The shear frames of lanes l < m of the block from lane i0 (h its column 0, ps > 0) into f, turned
-// with the normal and settled on it, and stored: a lane that is not turned keeps its frame as it is;
-// out of range, or out of Lmin, zero. The tangential velocity in it; the factor.
-template <bool Kept>
-__attribute__((always_inline)) inline void block_frames(const ElasticLaneInput& in, int k0, int i0, int m, int pn,
-                                                        double* h, const ElasticLaneOutput& out, BlockFrame& f) {
+// with the normal and settled on it (Settled: every live lane's e1 is settled already, so
+// ShearFrame::along is ShearFrame::of), and stored: a lane that is not turned keeps its frame as it
+// is; out of range, or out of Lmin, zero. The tangential velocity in it; the factor.
+template <bool Kept, bool Settled>
+__attribute__((always_inline)) inline void frames(const ElasticLaneInput& in, int k0, int i0, int m, double* ex,
+                                                  double* sf, const ElasticLaneOutput& out, BlockFrame& f) {
   const ElasticLaneOutput::Prony& p = out.prony;
-  double* const ex = h + pn * kHistoryBlock;
   double* const ey = ex + kHistoryBlock;
   double* const ez = ey + kHistoryBlock;
-  double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
 #pragma omp simd
   for (int l = 0; l < m; ++l) {
     const int i = i0 + l;
@@ -398,7 +397,11 @@ __attribute__((always_inline)) inline void block_frames(const ElasticLaneInput& 
     const double x0 = ex[l], y0 = ey[l], z0 = ez[l], s0 = sf[l];
     double x = x0, y = y0, z = z0;
     law::Turn::of(p.inv1[i], ox + nx, oy + ny, oz + nz, nx, ny, nz).apply(x, y, z);
-    const law::ShearFrame e = law::ShearFrame::on(turned ? x : x0, turned ? y : y0, turned ? z : z0, nx, ny, nz);
+    x = turned ? x : x0;
+    y = turned ? y : y0;
+    z = turned ? z : z0;
+    const law::ShearFrame e = Settled ? law::ShearFrame::along(x, y, z, nx, ny, nz)
+                                      : law::ShearFrame::of(x, y, z, nx, ny, nz);
     const bool live = p.live[i] != 0, kept = Kept && p.act[i] == 0;
     ex[l] = kept ? x0 : (live ? e.ax : 0.0);
     ey[l] = kept ? y0 : (live ? e.ay : 0.0);
@@ -411,6 +414,28 @@ __attribute__((always_inline)) inline void block_frames(const ElasticLaneInput& 
     f.v[0][l] = law::prony_drive(out.pf[1][i], e.along1(tx, ty, tz));
     f.v[1][l] = law::prony_drive(out.pf[1][i], e.along2(tx, ty, tz));
   }
+}
+
+// A block's frames (frames()): settled ones as they are where every live lane's stored e1 is
+// settled with room for the turn's round-off (half the tolerance; the turn changes |e1|² by a few
+// units in the last place), which is nearly every block.
+template <bool Kept>
+__attribute__((always_inline)) inline void block_frames(const ElasticLaneInput& in, int k0, int i0, int m, int pn,
+                                                        double* h, const ElasticLaneOutput& out, BlockFrame& f) {
+  double* const ex = h + pn * kHistoryBlock;
+  double* const sf = h + (pn + law::kFactor) * kHistoryBlock;
+  const double* const ey = ex + kHistoryBlock;
+  const double* const ez = ey + kHistoryBlock;
+  double unsettled = 0;
+#pragma omp simd reduction(max : unsettled)
+  for (int l = 0; l < m; ++l) {
+    const bool loose = !law::ShearFrame::settled(ex[l], ey[l], ez[l], law::ShearFrame::kSettled / 2);
+    unsettled = std::max(unsettled, (loose & (out.prony.live[i0 + l] != 0)) ? 1.0 : 0.0);
+  }
+  if (unsettled == 0)
+    frames<Kept, true>(in, k0, i0, m, ex, sf, out, f);
+  else
+    frames<Kept, false>(in, k0, i0, m, ex, sf, out, f);
 }
 
 // The Prony branches of a run, a block of lanes at a time, as asbal_forces steps them: a new

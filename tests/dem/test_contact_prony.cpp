@@ -2,8 +2,8 @@
 // contact of two fixed spheres held at a step strain relaxes as δ Σ k_j exp(−t/(a τ_j)) at two
 // time scales a (two temperatures); driven sinusoidally it gives the element's E*(ω); its complex
 // stiffness against the closed form; its branches kept across Verlet list rebuilds, restores and
-// SAVE/RESTART and for any thread count, bitwise; the time step sees its instantaneous stiffness;
-// bad series refused.
+// SAVE/RESTART and for any thread count, bitwise; its shear frame of unit length and tangent; the
+// time step sees its instantaneous stiffness; bad series refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +22,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/engine.hpp"
 #include "dem/engine_testing.hpp"
+#include "dem/law/prony_branches.hpp"
 #include "test_contact_util.hpp"
 #include "test_engine_support.hpp"
 
@@ -262,6 +263,60 @@ TEST(ContactProny, BranchesContinueBitwiseThroughSaveAndRestart) {
     ADD_FAILURE() << "format 03 read";
   } catch (const std::runtime_error& x) {
     EXPECT_NE(std::string(x.what()).find("format 03"), std::string::npos) << x.what();
+  }
+}
+
+// ShearFrame::of: a settled e1 as it is, bitwise, with e2 = n × e1; one that has drifted beyond the
+// tolerance, or none, settled by on(), bitwise.
+TEST(ContactProny, ShearFrameIsSettledOnlyWhereItHasDrifted) {
+  using law::ShearFrame;
+  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
+  const ShearFrame u = ShearFrame::on(0.7, 0.2, -0.1, n.x(), n.y(), n.z());
+  const Vec3 e1(u.ax, u.ay, u.az), e2(u.bx, u.by, u.bz);
+  ASSERT_TRUE(ShearFrame::settled(u.ax, u.ay, u.az));
+  const auto same = [](const ShearFrame& a, const ShearFrame& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const ShearFrame kept = ShearFrame::of(u.ax, u.ay, u.az, n.x(), n.y(), n.z());
+  EXPECT_TRUE(same(kept, ShearFrame::along(u.ax, u.ay, u.az, n.x(), n.y(), n.z())));
+  EXPECT_EQ(kept.ax, u.ax);
+  EXPECT_NEAR((Vec3(kept.bx, kept.by, kept.bz) - n.cross(e1)).norm(), 0.0, 1e-16);
+  EXPECT_NEAR((Vec3(kept.bx, kept.by, kept.bz) - e2).norm(), 0.0, 1e-15);  // on()'s e2, to round-off
+  for (const double grown : {1 + 6e-11, 1 - 6e-11, 1 + 1e-6, 0.0}) {  // |e1|² off by 1.2e-10, 2e-6; none
+    const Vec3 g = grown * e1;
+    const ShearFrame f = ShearFrame::of(g.x(), g.y(), g.z(), n.x(), n.y(), n.z());
+    EXPECT_EQ(ShearFrame::settled(g.x(), g.y(), g.z()), false) << grown;
+    EXPECT_TRUE(same(f, ShearFrame::on(g.x(), g.y(), g.z(), n.x(), n.y(), n.z()))) << grown;
+    EXPECT_NEAR(Vec3(f.ax, f.ay, f.az).norm(), 1.0, 1e-15) << grown;
+    EXPECT_NEAR(Vec3(f.ax, f.ay, f.az).dot(n), 0.0, 1e-15) << grown;
+  }
+  EXPECT_TRUE(ShearFrame::settled(0, 0, 1 + 4e-11));  // |e1|² 1 + 8e-11: within
+}
+
+// Through a sheared run of both loops, every contact's stored e1 stays of unit length within the
+// tolerance and tangent to the contact's normal, though the lanes settle it only where it drifted.
+TEST(ContactProny, ShearFramesStayUnitAndTangentThroughARun) {
+  for (const bool lanes : {true, false}) {
+    Engine e = sheared();
+    EngineTesting::set_vector_law(e, lanes);
+    e.cycle(testing::kSanitized ? 100 : kCycles);
+    const Contacts c = e.capture().c;
+    int framed = 0, unframed = 0;  // (a contact in Lmin has a frame from its first step)
+    double length = 0, normal = 0;
+    for (int i = 0; i < c.size(); ++i) {
+      const Vec3 e1(c.history[40 * i + 12], c.history[40 * i + 13], c.history[40 * i + 14]);
+      if (e1.squaredNorm() == 0) {
+        unframed += c.state[i].last_type != ContactType::None;
+        continue;
+      }
+      ++framed;
+      length = std::max(length, std::abs(1 - e1.squaredNorm()));
+      normal = std::max(normal, std::abs(e1.dot(c.state[i].last_normal)));
+    }
+    EXPECT_GT(framed, 100) << lanes;
+    EXPECT_EQ(unframed, 0) << lanes;
+    EXPECT_LE(length, law::ShearFrame::kSettled) << lanes;
+    EXPECT_LE(normal, 1e-14) << lanes;
+    std::printf("%s: %d frames, |1 - |e1|²| at most %.2g, |e1·n| at most %.2g\n", lanes ? "lanes" : "scalar",
+                framed, length, normal);
   }
 }
 

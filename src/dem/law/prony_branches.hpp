@@ -54,6 +54,22 @@ struct ShearFrame {
     f.bz = nx * f.ay - ny * f.ax;
     return f;
   }
+  // A stored e1 of unit length within kSettled (in |e1|²), turned with the normal: tangent to n
+  // already (Turn::apply projects), so e1 as it is and e2 = n × e1; the square root and division of
+  // on() only where round-off has built up that far, or where there is no e1. The frame's length is
+  // then 1 within 5e-11, which scales the shear branches' forces by as much.
+  static constexpr double kSettled = 1e-10;
+  static bool settled(double ex, double ey, double ez, double tolerance = kSettled) {
+    return std::abs(1 - (ex * ex + ey * ey + ez * ez)) <= tolerance;
+  }
+  static ShearFrame along(double ex, double ey, double ez, double nx, double ny, double nz) {
+    return {ex, ey, ez, ny * ez - nz * ey, nz * ex - nx * ez, nx * ey - ny * ex};
+  }
+  static ShearFrame of(double ex, double ey, double ez, double nx, double ny, double nz) {
+    const ShearFrame a = along(ex, ey, ez, nx, ny, nz), b = on(ex, ey, ez, nx, ny, nz);
+    const bool k = settled(ex, ey, ez);  // (both made, one chosen: vector lanes)
+    return {k ? a.ax : b.ax, k ? a.ay : b.ay, k ? a.az : b.az, k ? a.bx : b.bx, k ? a.by : b.by, k ? a.bz : b.bz};
+  }
   double along1(double x, double y, double z) const { return x * ax + y * ay + z * az; }
   double along2(double x, double y, double z) const { return x * bx + y * by + z * bz; }
   // the vector of components (p, q), component by component
@@ -109,7 +125,7 @@ inline void prony_elements(const PronyStep& en, const PronyStep& es, double cn, 
   if (en.m > 0) fn = prony_advance(en, prony_drive(cn, vn), h, stride);
   if (es.m > 0) {
     double* const e = h + en.m * stride;
-    const ShearFrame f = ShearFrame::on(e[0], e[stride], e[2 * stride], nx, ny, nz);
+    const ShearFrame f = ShearFrame::of(e[0], e[stride], e[2 * stride], nx, ny, nz);
     e[0] = f.ax, e[stride] = f.ay, e[2 * stride] = f.az;
     const double s = e[kFactor * stride];
     const double va = prony_drive(cs, f.along1(tx, ty, tz)), vb = prony_drive(cs, f.along2(tx, ty, tz));
