@@ -34,12 +34,17 @@ for p in "${pids[@]}"; do wait "$p"; done
 for t in deck_parser_fuzz deck_run_fuzz; do
   clang++ "${flags[@]}" -fopenmp "fuzz/$t.cpp" "$objs"/*.o $(pkg-config --libs cairo) -lfmt -lnlopt -o "$out/$t"
 done
+# the run target's scratch folders (one a process: temp_directory_path()) in one place, removed after
+scratch="$out/tmp"
+rm -rf "$scratch"
+mkdir -p "$scratch"
 limit=(-max_total_time="$seconds")
 [ "$runs" -gt 0 ] && limit=(-runs="$runs")
 for t in deck_parser_fuzz deck_run_fuzz; do
   corpus="$out/corpus_${t#deck_}"
   corpus="${corpus%_fuzz}"
   echo "== $t =="
-  "$out/$t" "${limit[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$out/$t-" "$corpus" 2>&1 |
-    tail -n 4
+  TMPDIR="$scratch" "$out/$t" "${limit[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$out/$t-" "$corpus" 2>&1 | tail -n 4
 done
+rm -rf "$scratch"
